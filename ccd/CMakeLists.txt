@@ -1,0 +1,23 @@
+add_library(ccd
+  src/mesh_load.cpp
+  src/mesh_normalize.cpp
+  src/motion.cpp
+  src/segment_distance.cpp
+  src/triangle_distance.cpp
+  src/rss_fit.cpp
+  src/rss_distance.cpp
+  src/bvh_build.cpp
+  src/distance_query.cpp
+  src/front_list.cpp
+  src/motion_bound.cpp
+  src/stage_sphere.cpp
+  src/stage_upper.cpp
+  src/stage_exact.cpp
+  src/rssca.cpp
+)
+target_include_directories(ccd PUBLIC include)
+target_link_libraries(ccd PUBLIC Eigen3::Eigen PRIVATE assimp::assimp)
+
+if(CCD_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

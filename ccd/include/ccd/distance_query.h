@@ -1,0 +1,41 @@
+// Distance between two RSS hierarchies by depth-first traversal with the running minimum
+// (as PQP), started from any front and returning the front it stops at.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+
+#include "ccd/bvh.h"
+#include "ccd/front_list.h"
+#include "ccd/motion.h"
+
+namespace ccd {
+
+struct DistanceResult {
+  double distance = std::numeric_limits<double>::infinity();
+  std::int32_t tri_a = -1;  // mesh triangle indices; -1 when no triangle pair was reached
+  std::int32_t tri_b = -1;
+  Vec3 point_a = Vec3::Zero();  // closest points, in the fixed model's frame
+  Vec3 point_b = Vec3::Zero();
+  std::int64_t bv_tests = 0;
+  std::int64_t tri_tests = 0;
+  // Nodes of the returned front that were already in the start front unchanged.
+  std::int64_t kept_front_nodes = 0;
+};
+
+// Stop depth that means "go down to the triangles".
+constexpr int kFullDepth = std::numeric_limits<std::int16_t>::max();
+
+// `a_to_b` maps the moving model's coordinates into the fixed model's frame. Nodes at
+// depth `stop_depth` are treated as leaves: the pair's RSS distance stands for its
+// geometry and no triangle is tested. With kFullDepth the result is the exact distance.
+// `start` must be a front of these two trees (one pair (0, 0) for a fresh query); the
+// pair with the smallest stored distance is traversed first, for an early tight bound.
+// The stopping front is written to `front` (cleared first; may not alias `start`).
+DistanceResult distance_query(const RssBvh& a, const RssBvh& b, const Pose& a_to_b,
+                              const FrontList& start, int stop_depth, FrontList& front);
+
+// The front of a fresh query: the root pair.
+FrontList root_front();
+
+}  // namespace ccd

@@ -1,0 +1,27 @@
+// The front of a bounding-volume traversal tree (BVTT): the node pairs where the last
+// traversal stopped. Every pair of triangles lies below exactly one front node, so a
+// front is a complete, non-overlapping cover of the models' pairs.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "ccd/types.h"
+
+namespace ccd {
+
+struct FrontNode {
+  std::int32_t a;        // node of the moving model
+  std::int32_t b;        // node of the fixed model
+  std::int16_t depth_a;
+  std::int16_t depth_b;
+  double distance;       // lower bound on the distance of the geometry below the pair
+  Vec3 normal;           // unit direction from a to b realising `distance` (fixed model frame)
+};
+
+using FrontList = std::vector<FrontNode>;
+
+// Fraction of `current`'s nodes that are not in `previous` (0: same front).
+double front_change(const FrontList& previous, const FrontList& current);
+
+}  // namespace ccd

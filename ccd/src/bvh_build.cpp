@@ -1,0 +1,165 @@
+// Top-down construction of the RSS hierarchy: each node is split along its widest
+// axis at the mean of its triangles' centroids (as PQP), children stored side by side.
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "ccd/bvh.h"
+
+namespace ccd {
+namespace {
+
+float round_up(double x) {
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) >= x ? f : std::nextafter(f, INFINITY);
+}
+
+// Ritter's bounding sphere: not minimal, within a few percent of it.
+void bounding_sphere(const std::vector<Vec3>& points, Vec3* center, double* radius) {
+  auto farthest = [&](const Vec3& from) {
+    return *std::max_element(points.begin(), points.end(), [&](const Vec3& p, const Vec3& q) {
+      return (p - from).squaredNorm() < (q - from).squaredNorm();
+    });
+  };
+  const Vec3 x = farthest(points.front());
+  const Vec3 y = farthest(x);
+  Vec3 c = 0.5 * (x + y);
+  double r = 0.5 * (x - y).norm();
+  for (const Vec3& p : points) {
+    const double d = (p - c).norm();
+    if (d > r) {
+      const double grown = 0.5 * (r + d);
+      c += (d - grown) / d * (p - c);
+      r = grown;
+    }
+  }
+  for (const Vec3& p : points) r = std::max(r, (p - c).norm());  // exact containment
+  *center = c;
+  *radius = r;
+}
+
+class Builder {
+ public:
+  Builder(const Mesh& mesh, const BvhOptions& options, std::vector<RssNode>& nodes,
+          std::vector<std::int32_t>& order)
+      : mesh_(mesh), options_(options), nodes_(nodes), order_(order) {
+    centroids_.reserve(mesh.triangles.size());
+    for (const auto& t : mesh.triangles)
+      centroids_.push_back((mesh.vertices[t[0]] + mesh.vertices[t[1]] + mesh.vertices[t[2]]) / 3.0);
+  }
+
+  // Fills node `index` for order_[begin, end) and its subtree; returns the subtree depth.
+  int build(std::int32_t index, std::int32_t begin, std::int32_t end) {
+    points_.clear();
+    for (std::int32_t s = begin; s < end; ++s)
+      for (std::int32_t v : mesh_.triangles[order_[s]]) points_.push_back(mesh_.vertices[v]);
+    const Rss fitted = rss_fit(points_);
+    store(nodes_[index], fitted, points_);
+
+    const std::int32_t count = end - begin;
+    if (count <= options_.max_leaf_triangles) {
+      nodes_[index].first = begin;
+      nodes_[index].count = count;
+      return 0;
+    }
+    const std::int32_t middle = split(fitted.axes.col(0), begin, end);
+    const auto first = static_cast<std::int32_t>(nodes_.size());
+    nodes_.resize(nodes_.size() + 2);  // invalidates references into nodes_
+    nodes_[index].first = first;
+    nodes_[index].count = 0;
+    const int left = build(first, begin, middle);
+    const int right = build(first + 1, middle, end);
+    return 1 + std::max(left, right);
+  }
+
+ private:
+  // Partition at the mean centroid along `axis`; at the median if that leaves a side empty.
+  std::int32_t split(const Vec3& axis, std::int32_t begin, std::int32_t end) {
+    double mean = 0.0;
+    for (std::int32_t s = begin; s < end; ++s) mean += axis.dot(centroids_[order_[s]]);
+    mean /= (end - begin);
+    auto* first = order_.data() + begin;
+    auto* last = order_.data() + end;
+    auto* middle = std::partition(first, last, [&](std::int32_t t) { return axis.dot(centroids_[t]) < mean; });
+    if (middle == first || middle == last) {
+      middle = first + (end - begin) / 2;
+      std::nth_element(first, middle, last, [&](std::int32_t p, std::int32_t q) {
+        return axis.dot(centroids_[p]) < axis.dot(centroids_[q]);
+      });
+    }
+    return static_cast<std::int32_t>(middle - order_.data());
+  }
+
+  // Rounds the fit to single precision, then measures the radius against the volume that
+  // RssNode::rss() rebuilds from the rounded values, so that volume holds every point.
+  static void store(RssNode& node, const Rss& fitted, const std::vector<Vec3>& points) {
+    const Quat q(fitted.axes);
+    node.orientation[0] = static_cast<float>(q.w());
+    node.orientation[1] = static_cast<float>(q.x());
+    node.orientation[2] = static_cast<float>(q.y());
+    node.orientation[3] = static_cast<float>(q.z());
+    for (int k = 0; k < 3; ++k) node.corner[k] = static_cast<float>(fitted.corner[k]);
+    // Lengths rounded up, so rounding only grows the rectangle.
+    node.length[0] = round_up(fitted.length[0]);
+    node.length[1] = round_up(fitted.length[1]);
+    node.radius = 0.0f;
+    const Rss stored = node.rss();
+    double radius = 0.0, radius_bound = 0.0;
+    for (const Vec3& p : points) {
+      radius = std::max(radius, rectangle_point_distance(stored, p));
+      radius_bound = std::max(radius_bound, p.norm());
+    }
+    node.radius = round_up(radius);
+    node.radius_bound = round_up(radius_bound);
+  }
+
+  const Mesh& mesh_;
+  const BvhOptions& options_;
+  std::vector<RssNode>& nodes_;
+  std::vector<std::int32_t>& order_;
+  std::vector<Vec3> centroids_;
+  std::vector<Vec3> points_;
+};
+
+}  // namespace
+
+Rss RssNode::rss() const {
+  Rss r;
+  const Quat q = Quat(orientation[0], orientation[1], orientation[2], orientation[3]).normalized();
+  r.axes = q.toRotationMatrix();
+  r.corner = Vec3(corner[0], corner[1], corner[2]);
+  r.length[0] = length[0];
+  r.length[1] = length[1];
+  r.radius = radius;
+  return r;
+}
+
+RssBvh::RssBvh(const Mesh& mesh, const BvhOptions& options) {
+  validate_mesh(mesh);
+  if (options.max_leaf_triangles < 1) throw std::invalid_argument("BvhOptions: max_leaf_triangles must be >= 1");
+  std::vector<std::int32_t> order(mesh.triangles.size());
+  std::iota(order.begin(), order.end(), 0);
+  nodes_.reserve(2 * mesh.triangles.size() / options.max_leaf_triangles + 1);
+  nodes_.resize(1);
+  Builder builder(mesh, options, nodes_, order);
+  depth_ = builder.build(0, 0, static_cast<std::int32_t>(order.size()));
+  nodes_.shrink_to_fit();
+
+  vertices_ = mesh.vertices;
+  slot_ids_ = order;
+  slot_triangles_.reserve(order.size());
+  for (std::int32_t id : order) slot_triangles_.push_back(mesh.triangles[id]);
+
+  std::vector<Vec3> used;
+  used.reserve(3 * mesh.triangles.size());
+  for (const auto& t : mesh.triangles)
+    for (std::int32_t v : t) used.push_back(mesh.vertices[v]);
+  bounding_sphere(used, &sphere_center_, &sphere_radius_);
+}
+
+std::size_t RssBvh::memory_bytes() const {
+  return nodes_.size() * sizeof(RssNode) + vertices_.size() * sizeof(Vec3) +
+         slot_triangles_.size() * sizeof(slot_triangles_[0]) + slot_ids_.size() * sizeof(std::int32_t);
+}
+
+}  // namespace ccd

@@ -1,0 +1,82 @@
+// RSS-CA: the pipeline of the three stages behind the CcdMethod interface.
+#include <cmath>
+#include <stdexcept>
+
+#include "stages.h"
+
+namespace ccd {
+namespace {
+
+bool parse_switch(const std::string& key, const std::string& value) {
+  if (value == "on" || value == "1" || value == "true") return true;
+  if (value == "off" || value == "0" || value == "false") return false;
+  throw std::invalid_argument("rssca setting " + key + "=" + value + ": expected on or off");
+}
+
+double parse_number(const std::string& key, const std::string& value, double lo, double hi) {
+  std::size_t used = 0;
+  double x = 0.0;
+  try {
+    x = std::stod(value, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != value.size() || !(x >= lo && x <= hi))
+    throw std::invalid_argument("rssca setting " + key + "=" + value + ": expected a number in [" +
+                                std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return x;
+}
+
+}  // namespace
+
+RssCaOptions rssca_options(const MethodSettings& settings) {
+  RssCaOptions o;
+  for (const auto& [key, value] : settings) {
+    if (key == "stage1") o.sphere_stage = parse_switch(key, value);
+    else if (key == "stage2") o.upper_stage = parse_switch(key, value);
+    else if (key == "upper_start") o.upper_start = parse_number(key, value, 0.0, 1.0);
+    else if (key == "upper_stop") o.upper_stop = parse_number(key, value, 0.0, 1.0);
+    else if (key == "tracking") o.front_tracking = parse_switch(key, value);
+    else if (key == "tracking_change") o.tracking_change = parse_number(key, value, 0.0, 1.0);
+    else if (key == "effective_radius") o.effective_radius = parse_switch(key, value);
+    else if (key == "contact_margin") o.contact_margin = parse_number(key, value, 0.0, 0.999);
+    else if (key == "max_iterations") o.max_iterations = static_cast<int>(parse_number(key, value, 1.0, 1e9));
+    else if (key == "leaf_size") o.bvh.max_leaf_triangles = static_cast<int>(parse_number(key, value, 1.0, 64.0));
+    else throw std::invalid_argument("unknown rssca setting '" + key + "'");
+  }
+  return o;
+}
+
+RssCa::RssCa(const Mesh& moving, const Mesh& fixed, const RssCaOptions& options)
+    : moving_(std::make_shared<RssBvh>(moving, options.bvh)),
+      fixed_(&moving == &fixed ? moving_ : std::make_shared<RssBvh>(fixed, options.bvh)),
+      options_(options) {}
+
+CcdResult RssCa::query(const CcdQuery& query) {
+  if (!(query.threshold > 0.0) || !std::isfinite(query.threshold))
+    throw std::invalid_argument("rssca: the distance threshold must be positive and finite");
+  CcdResult result;
+  QueryState state{*moving_, *fixed_, options_, query.moving.relative_to(query.fixed), {}, query.threshold, 0.0, result};
+  state.velocity = {state.motion.linear_velocity(), state.motion.angular_velocity()};
+
+  if (options_.sphere_stage && !stage_sphere(state)) return result;
+  const FrontList* start = &upper_front_;
+  if (options_.upper_stage) {
+    if (!stage_upper(state, upper_front_, scratch_front_)) return result;
+  } else {
+    upper_front_ = root_front();
+  }
+  stage_exact(state, *start, exact_front_, scratch_front_);
+  if (result.collide) {
+    result.point_moving = query.fixed.apply(result.point_moving);
+    result.point_fixed = query.fixed.apply(result.point_fixed);
+  }
+  return result;
+}
+
+std::size_t RssCa::memory_bytes() const {
+  const std::size_t fronts = (upper_front_.capacity() + exact_front_.capacity() + scratch_front_.capacity()) * sizeof(FrontNode);
+  return moving_->memory_bytes() + fronts;
+}
+
+}  // namespace ccd

@@ -1,0 +1,76 @@
+// Exact triangle-triangle distance. For disjoint triangles the closest pair is either
+// an edge-edge pair or a vertex against the other triangle's face; when no such pair
+// is at distance 0 the triangles can still cross, and then an edge of one pierces the
+// other (checked last).
+#include <cmath>
+
+#include "ccd/triangle_distance.h"
+
+namespace ccd {
+namespace {
+
+// The point of triangle t's plane closest to x, when it falls inside t (t not degenerate).
+bool project_inside(const Triangle& t, const Vec3& normal, const Vec3& x, Vec3* foot) {
+  const Vec3 p = x - normal * normal.dot(x - t.v[0]);
+  for (int i = 0; i < 3; ++i) {
+    const Vec3& u = t.v[i];
+    const Vec3& w = t.v[(i + 1) % 3];
+    if (normal.dot((w - u).cross(p - u)) < 0.0) return false;
+  }
+  *foot = p;
+  return true;
+}
+
+// Where segment [p, q] crosses triangle t (t not degenerate), if it does.
+bool segment_pierces(const Triangle& t, const Vec3& normal, const Vec3& p, const Vec3& q, Vec3* hit) {
+  const double dp = normal.dot(p - t.v[0]);
+  const double dq = normal.dot(q - t.v[0]);
+  if ((dp > 0.0 && dq > 0.0) || (dp < 0.0 && dq < 0.0) || dp == dq) return false;
+  const Vec3 x = p + (dp / (dp - dq)) * (q - p);
+  return project_inside(t, normal, x, hit);
+}
+
+// Unit normal, or zero for a zero-area triangle.
+Vec3 unit_normal(const Triangle& t) {
+  const Vec3 n = (t.v[1] - t.v[0]).cross(t.v[2] - t.v[0]);
+  const double length = n.norm();
+  return length > 0.0 ? Vec3(n / length) : Vec3::Zero();
+}
+
+}  // namespace
+
+ClosestPoints triangle_distance(const Triangle& a, const Triangle& b) {
+  ClosestPoints best{std::numeric_limits<double>::infinity(), Vec3::Zero(), Vec3::Zero()};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const ClosestPoints c = segment_distance(a.v[i], a.v[(i + 1) % 3], b.v[j], b.v[(j + 1) % 3]);
+      if (c.distance < best.distance) best = c;
+    }
+  if (best.distance == 0.0) return best;
+
+  const Vec3 na = unit_normal(a);
+  const Vec3 nb = unit_normal(b);
+  Vec3 foot;
+  if (nb.squaredNorm() > 0.0)
+    for (const Vec3& x : a.v)
+      if (project_inside(b, nb, x, &foot)) {
+        const double d = (x - foot).norm();
+        if (d < best.distance) best = {d, x, foot};
+      }
+  if (na.squaredNorm() > 0.0)
+    for (const Vec3& x : b.v)
+      if (project_inside(a, na, x, &foot)) {
+        const double d = (x - foot).norm();
+        if (d < best.distance) best = {d, foot, x};
+      }
+  if (best.distance == 0.0) return best;
+
+  Vec3 hit;
+  for (int i = 0; i < 3; ++i) {
+    if (nb.squaredNorm() > 0.0 && segment_pierces(b, nb, a.v[i], a.v[(i + 1) % 3], &hit)) return {0.0, hit, hit};
+    if (na.squaredNorm() > 0.0 && segment_pierces(a, na, b.v[i], b.v[(i + 1) % 3], &hit)) return {0.0, hit, hit};
+  }
+  return best;
+}
+
+}  // namespace ccd
