@@ -98,7 +98,8 @@ class Builder {
     node.orientation[1] = static_cast<float>(q.x());
     node.orientation[2] = static_cast<float>(q.y());
     node.orientation[3] = static_cast<float>(q.z());
-    for (int k = 0; k < 3; ++k) node.corner[k] = static_cast<float>(fitted.corner[k]);
+    const Vec3 center = fitted.center();
+    for (int k = 0; k < 3; ++k) node.center[k] = static_cast<float>(center[k]);
     // Lengths rounded up, so rounding only grows the rectangle.
     node.length[0] = round_up(fitted.length[0]);
     node.length[1] = round_up(fitted.length[1]);
@@ -127,9 +128,9 @@ Rss RssNode::rss() const {
   Rss r;
   const Quat q = Quat(orientation[0], orientation[1], orientation[2], orientation[3]).normalized();
   r.axes = q.toRotationMatrix();
-  r.corner = Vec3(corner[0], corner[1], corner[2]);
   r.length[0] = length[0];
   r.length[1] = length[1];
+  r.corner = Vec3(center[0], center[1], center[2]) - 0.5 * (r.length[0] * r.axes.col(0) + r.length[1] * r.axes.col(1));
   r.radius = radius;
   return r;
 }

@@ -1,6 +1,7 @@
 // BVH distance by depth-first descent with the running minimum (as PQP's distance
 // query), started from a front of the BVTT rather than always from the root pair.
 #include <algorithm>
+#include <cmath>
 
 #include "ccd/distance_query.h"
 #include "ccd/triangle_distance.h"
@@ -28,13 +29,62 @@ class Traversal {
  private:
   void visit_start(const FrontNode& node) {
     const std::size_t before = front_.size();
-    visit(node.a, node.b, node.depth_a, node.depth_b, bv_distance(node.a, node.b));
+    visit(node.a, node.b, node.depth_a, node.depth_b,
+          bv_distance(node.a, node.b, result_.distance, terminal(node.a, node.b, node.depth_a, node.depth_b)));
     if (front_.size() == before + 1 && front_.back().a == node.a && front_.back().b == node.b) ++result_.kept_front_nodes;
   }
 
-  ClosestPoints bv_distance(std::int32_t ia, std::int32_t ib) {
+  // A lower bound on the distance of a pair's geometry, with the direction it holds in.
+  // Each bound is the width of a slab that separates two convex sets holding the volumes
+  // (bounding spheres; the gap along one of the six rectangle axes; the exact RSS
+  // distance), so its distance and direction serve the front's motion bounds as well as
+  // the volumes' own (ccd/README.md). The exact RSS distance, the dearest, is computed
+  // only when `exact` asks for it and the cheap bounds do not exceed `cutoff` already.
+  ClosestPoints bv_distance(std::int32_t ia, std::int32_t ib, double cutoff, bool exact) {
     ++result_.bv_tests;
-    return rss_distance(a_.node(ia).rss().transformed(pose_.rotation, pose_.translation), b_.node(ib).rss());
+    const RssNode& na = a_.node(ia);
+    const RssNode& nb = b_.node(ib);
+    const Vec3 ca = pose_.apply(Vec3(na.center[0], na.center[1], na.center[2]));
+    const Vec3 cb(nb.center[0], nb.center[1], nb.center[2]);
+    const double ra = na.sphere_radius(), rb = nb.sphere_radius();
+    const Vec3 between = cb - ca;
+    const double sphere_reach = cutoff + ra + rb;
+    if (between.squaredNorm() > sphere_reach * sphere_reach) {
+      const double length = between.norm();
+      return slab(ca, between / length, length - ra - rb, ra);
+    }
+    const Rss a = na.rss().transformed(pose_.rotation, pose_.translation);
+    const Rss b = nb.rss();
+    // Reach of a volume from its centre along unit axis n.
+    auto reach = [](const Rss& r, const Vec3& n) {
+      return 0.5 * (r.length[0] * std::abs(n.dot(r.axes.col(0))) + r.length[1] * std::abs(n.dot(r.axes.col(1)))) +
+             r.radius;
+    };
+    const Vec3 axes[6] = {a.axes.col(2), b.axes.col(2), a.axes.col(0), a.axes.col(1), b.axes.col(0), b.axes.col(1)};
+    double best_gap = -INFINITY;
+    Vec3 best_axis = Vec3::Zero();
+    double best_reach = 0.0;
+    for (const Vec3& n : axes) {
+      const double along = n.dot(between);
+      const double reach_a = reach(a, n);
+      const double gap = std::abs(along) - reach_a - reach(b, n);
+      if (gap > best_gap) {
+        best_gap = gap;
+        best_axis = along > 0.0 ? n : Vec3(-n);
+        best_reach = reach_a;
+      }
+    }
+    if (!exact || best_gap > cutoff) {
+      if (best_gap <= 0.0) return {0.0, ca, ca};  // overlapping slabs: no bound, no direction
+      return slab(ca, best_axis, best_gap, best_reach);
+    }
+    return rss_distance(a, b);
+  }
+
+  // The bound of a slab of width `gap` normal to `n`, starting `reach` beyond `from`.
+  static ClosestPoints slab(const Vec3& from, const Vec3& n, double gap, double reach) {
+    const Vec3 side_a = from + reach * n;
+    return {gap, side_a, side_a + gap * n};
   }
 
   void push(std::int32_t ia, std::int32_t ib, int da, int db, const ClosestPoints& c) {
@@ -42,6 +92,14 @@ class Traversal {
     const double length = normal.norm();
     normal = length > 0.0 ? Vec3(normal / length) : Vec3::Zero();
     front_.push_back({ia, ib, static_cast<std::int16_t>(da), static_cast<std::int16_t>(db), c.distance, normal});
+  }
+
+  bool splittable(const RssNode& n, int depth) const { return !n.is_leaf() && depth < stop_depth_; }
+
+  // A pair whose volume distance stands for its geometry (stage 2's stop depth): the one
+  // place the exact RSS distance is worth its cost, as it bounds the step.
+  bool terminal(std::int32_t ia, std::int32_t ib, int da, int db) const {
+    return stop_depth_ != kFullDepth && !splittable(a_.node(ia), da) && !splittable(b_.node(ib), db);
   }
 
   static double node_size(const RssNode& n) { return n.length[0] + n.length[1] + 2.0f * n.radius; }
@@ -53,8 +111,8 @@ class Traversal {
     }
     const RssNode& na = a_.node(ia);
     const RssNode& nb = b_.node(ib);
-    const bool split_a = !na.is_leaf() && da < stop_depth_;
-    const bool split_b = !nb.is_leaf() && db < stop_depth_;
+    const bool split_a = splittable(na, da);
+    const bool split_b = splittable(nb, db);
     if (!split_a && !split_b) {
       if (stop_depth_ == kFullDepth) {
         leaf_pair(ia, ib, da, db);
@@ -78,8 +136,10 @@ class Traversal {
         depth[k][0] = da, depth[k][1] = db + 1;
       }
     }
-    ClosestPoints d0 = bv_distance(pair[0][0], pair[0][1]);
-    ClosestPoints d1 = bv_distance(pair[1][0], pair[1][1]);
+    const ClosestPoints d0 = bv_distance(pair[0][0], pair[0][1], result_.distance,
+                                         terminal(pair[0][0], pair[0][1], depth[0][0], depth[0][1]));
+    const ClosestPoints d1 = bv_distance(pair[1][0], pair[1][1], result_.distance,
+                                         terminal(pair[1][0], pair[1][1], depth[1][0], depth[1][1]));
     const int near = d1.distance < d0.distance ? 1 : 0;
     const ClosestPoints& cn = near ? d1 : d0;
     const ClosestPoints& cf = near ? d0 : d1;

@@ -11,16 +11,21 @@ namespace {
 
 struct Rectangle {
   Vec3 vertex[4];  // in order around the rectangle
+  Vec3 edge[4];    // vertex[i] + [0, 1] edge[i] is the i-th side
   Vec3 e0, e1, normal;
   double l0, l1;
   Vec3 corner;
 
   explicit Rectangle(const Rss& r)
       : e0(r.axes.col(0)), e1(r.axes.col(1)), normal(r.axes.col(2)), l0(r.length[0]), l1(r.length[1]), corner(r.corner) {
+    edge[0] = l0 * e0;
+    edge[1] = l1 * e1;
+    edge[2] = -edge[0];
+    edge[3] = -edge[1];
     vertex[0] = corner;
-    vertex[1] = corner + l0 * e0;
-    vertex[2] = vertex[1] + l1 * e1;
-    vertex[3] = corner + l1 * e1;
+    vertex[1] = corner + edge[0];
+    vertex[2] = vertex[1] + edge[1];
+    vertex[3] = corner + edge[1];
   }
 
   // The foot of x on the rectangle's plane, when it falls inside the rectangle.
@@ -43,30 +48,36 @@ struct Rectangle {
 
 ClosestPoints rectangle_distance(const Rss& rss_a, const Rss& rss_b) {
   const Rectangle a(rss_a), b(rss_b);
-  ClosestPoints best{INFINITY, Vec3::Zero(), Vec3::Zero()};
+  double best = INFINITY;
+  Vec3 best_a = Vec3::Zero(), best_b = Vec3::Zero();
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) {
-      const ClosestPoints c = segment_distance(a.vertex[i], a.vertex[(i + 1) % 4], b.vertex[j], b.vertex[(j + 1) % 4]);
-      if (c.distance < best.distance) best = c;
+      double s, t;
+      const double d = segment_distance_squared(a.vertex[i], a.edge[i], b.vertex[j], b.edge[j], &s, &t);
+      if (d < best) {
+        best = d;
+        best_a = a.vertex[i] + s * a.edge[i];
+        best_b = b.vertex[j] + t * b.edge[j];
+      }
     }
-  if (best.distance == 0.0) return best;
+  if (best == 0.0) return {0.0, best_a, best_b};
   Vec3 foot;
   for (const Vec3& x : a.vertex)
     if (b.project_inside(x, &foot)) {
-      const double d = (x - foot).norm();
-      if (d < best.distance) best = {d, x, foot};
+      const double d = (x - foot).squaredNorm();
+      if (d < best) best = d, best_a = x, best_b = foot;
     }
   for (const Vec3& x : b.vertex)
     if (a.project_inside(x, &foot)) {
-      const double d = (x - foot).norm();
-      if (d < best.distance) best = {d, foot, x};
+      const double d = (x - foot).squaredNorm();
+      if (d < best) best = d, best_a = foot, best_b = x;
     }
-  if (best.distance == 0.0) return best;
+  if (best == 0.0) return {0.0, best_a, best_b};
   for (int i = 0; i < 4; ++i) {
     if (b.pierced_by(a.vertex[i], a.vertex[(i + 1) % 4], &foot)) return {0.0, foot, foot};
     if (a.pierced_by(b.vertex[i], b.vertex[(i + 1) % 4], &foot)) return {0.0, foot, foot};
   }
-  return best;
+  return {std::sqrt(best), best_a, best_b};
 }
 
 ClosestPoints rss_distance(const Rss& a, const Rss& b) {

@@ -40,11 +40,15 @@ Vec3 unit_normal(const Triangle& t) {
 }  // namespace
 
 ClosestPoints triangle_distance(const Triangle& a, const Triangle& b) {
+  // Squared distances until the end, to take one square root.
   ClosestPoints best{std::numeric_limits<double>::infinity(), Vec3::Zero(), Vec3::Zero()};
+  const Vec3 edge_a[3] = {a.v[1] - a.v[0], a.v[2] - a.v[1], a.v[0] - a.v[2]};
+  const Vec3 edge_b[3] = {b.v[1] - b.v[0], b.v[2] - b.v[1], b.v[0] - b.v[2]};
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
-      const ClosestPoints c = segment_distance(a.v[i], a.v[(i + 1) % 3], b.v[j], b.v[(j + 1) % 3]);
-      if (c.distance < best.distance) best = c;
+      double s, t;
+      const double d = segment_distance_squared(a.v[i], edge_a[i], b.v[j], edge_b[j], &s, &t);
+      if (d < best.distance) best = {d, a.v[i] + s * edge_a[i], b.v[j] + t * edge_b[j]};
     }
   if (best.distance == 0.0) return best;
 
@@ -54,13 +58,13 @@ ClosestPoints triangle_distance(const Triangle& a, const Triangle& b) {
   if (nb.squaredNorm() > 0.0)
     for (const Vec3& x : a.v)
       if (project_inside(b, nb, x, &foot)) {
-        const double d = (x - foot).norm();
+        const double d = (x - foot).squaredNorm();
         if (d < best.distance) best = {d, x, foot};
       }
   if (na.squaredNorm() > 0.0)
     for (const Vec3& x : b.v)
       if (project_inside(a, na, x, &foot)) {
-        const double d = (x - foot).norm();
+        const double d = (x - foot).squaredNorm();
         if (d < best.distance) best = {d, foot, x};
       }
   if (best.distance == 0.0) return best;
@@ -70,6 +74,7 @@ ClosestPoints triangle_distance(const Triangle& a, const Triangle& b) {
     if (nb.squaredNorm() > 0.0 && segment_pierces(b, nb, a.v[i], a.v[(i + 1) % 3], &hit)) return {0.0, hit, hit};
     if (na.squaredNorm() > 0.0 && segment_pierces(a, na, b.v[i], b.v[(i + 1) % 3], &hit)) return {0.0, hit, hit};
   }
+  best.distance = std::sqrt(best.distance);
   return best;
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -19,7 +20,7 @@ struct BvhOptions {
 // queries use holds the node's triangles exactly.
 struct RssNode {
   float orientation[4];  // unit quaternion (w, x, y, z) whose matrix has columns e0, e1, normal
-  float corner[3];
+  float center[3];       // centre of the rectangle
   float length[2];
   float radius;
   float radius_bound;  // max |x| over the node's vertices, x from the model origin (thesis eq. 3.4)
@@ -28,6 +29,10 @@ struct RssNode {
 
   bool is_leaf() const { return count > 0; }
   Rss rss() const;
+  // A sphere about `center` that holds the whole volume: a cheap first test.
+  double sphere_radius() const {
+    return 0.5 * std::sqrt(double(length[0]) * length[0] + double(length[1]) * length[1]) + radius;
+  }
 };
 
 class RssBvh {

@@ -1,0 +1,2 @@
+# One GoogleTest executable per topic, each registered with ctest.
+include(GoogleTest)
