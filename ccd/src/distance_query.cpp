@@ -11,8 +11,10 @@ namespace {
 
 class Traversal {
  public:
-  Traversal(const RssBvh& a, const RssBvh& b, const Pose& a_to_b, int stop_depth, FrontList& front)
-      : a_(a), b_(b), pose_(a_to_b), stop_depth_(stop_depth), front_(front) {}
+  Traversal(const RssBvh& a, const RssBvh& b, const Pose& a_to_b, int stop_depth, FrontList& front,
+            const FrontAging* aging)
+      : a_(a), b_(b), pose_(a_to_b), stop_depth_(stop_depth), front_(front), aging_(aging),
+        now_(aging != nullptr ? aging->time : 0.0) {}
 
   DistanceResult run(const FrontList& start) {
     front_.clear();
@@ -22,11 +24,24 @@ class Traversal {
                                         [](const FrontNode& p, const FrontNode& q) { return p.distance < q.distance; });
     visit_start(*first);
     for (auto it = start.begin(); it != start.end(); ++it)
-      if (it != first) visit_start(*it);
+      if (it != first && !still_pruned(*it)) visit_start(*it);
     return result_;
   }
 
  private:
+  // Keeps a start pair, untested, when its aged bound still exceeds the minimum so far.
+  bool still_pruned(const FrontNode& node) {
+    if (aging_ == nullptr) return false;
+    const double aged = node.distance - motion_bound_undirected(aging_->velocity, a_.node(node.a).radius_bound) *
+                                            (now_ - node.time);
+    if (!(aged > result_.distance)) return false;
+    front_.push_back(node);
+    front_.back().distance = aged;
+    front_.back().time = now_;
+    ++result_.kept_front_nodes;
+    return true;
+  }
+
   void visit_start(const FrontNode& node) {
     const std::size_t before = front_.size();
     visit(node.a, node.b, node.depth_a, node.depth_b,
@@ -91,7 +106,7 @@ class Traversal {
     Vec3 normal = c.point_b - c.point_a;
     const double length = normal.norm();
     normal = length > 0.0 ? Vec3(normal / length) : Vec3::Zero();
-    front_.push_back({ia, ib, static_cast<std::int16_t>(da), static_cast<std::int16_t>(db), c.distance, normal});
+    front_.push_back({ia, ib, static_cast<std::int16_t>(da), static_cast<std::int16_t>(db), c.distance, normal, now_});
   }
 
   bool splittable(const RssNode& n, int depth) const { return !n.is_leaf() && depth < stop_depth_; }
@@ -147,19 +162,48 @@ class Traversal {
     visit(pair[1 - near][0], pair[1 - near][1], depth[1 - near][0], depth[1 - near][1], cf);
   }
 
+  // A leaf pair: the exact distance of its triangle pairs, skipping a pair whose bounding
+  // spheres are already farther apart than the minimum so far. The front keeps the least
+  // bound over the pairs (exact or sphere); its normal is left zero, as the union of a
+  // leaf's triangles is not convex and so has no slab.
   void leaf_pair(std::int32_t ia, std::int32_t ib, int da, int db) {
     const RssNode& na = a_.node(ia);
     const RssNode& nb = b_.node(ib);
-    ClosestPoints best{INFINITY, Vec3::Zero(), Vec3::Zero()};
+    Triangle tri_b[kMaxLeaf];
+    Vec3 center_b[kMaxLeaf];
+    double radius_b[kMaxLeaf];
+    const int count_b = std::min<int>(nb.count, kMaxLeaf);
+    for (int k = 0; k < count_b; ++k) {
+      const auto& t = b_.slot_triangle(nb.first + k);
+      tri_b[k] = Triangle{{b_.vertex(t[0]), b_.vertex(t[1]), b_.vertex(t[2])}};
+      bounding_sphere(tri_b[k], &center_b[k], &radius_b[k]);
+    }
+    double least = INFINITY;
     for (std::int32_t sa = na.first; sa < na.first + na.count; ++sa) {
       const auto& ta = a_.slot_triangle(sa);
       const Triangle tri_a{{pose_.apply(a_.vertex(ta[0])), pose_.apply(a_.vertex(ta[1])), pose_.apply(a_.vertex(ta[2]))}};
+      Vec3 center_a;
+      double radius_a;
+      bounding_sphere(tri_a, &center_a, &radius_a);
       for (std::int32_t sb = nb.first; sb < nb.first + nb.count; ++sb) {
-        const auto& tb = b_.slot_triangle(sb);
-        const Triangle tri_b{{b_.vertex(tb[0]), b_.vertex(tb[1]), b_.vertex(tb[2])}};
+        const int k = sb - nb.first;
+        Triangle other;
+        double sphere_gap;
+        if (k < count_b) {
+          other = tri_b[k];
+          sphere_gap = (center_a - center_b[k]).norm() - radius_a - radius_b[k];
+        } else {
+          const auto& t = b_.slot_triangle(sb);
+          other = Triangle{{b_.vertex(t[0]), b_.vertex(t[1]), b_.vertex(t[2])}};
+          sphere_gap = -INFINITY;
+        }
+        if (sphere_gap > result_.distance) {
+          least = std::min(least, sphere_gap);
+          continue;
+        }
         ++result_.tri_tests;
-        const ClosestPoints c = triangle_distance(tri_a, tri_b);
-        if (c.distance < best.distance) best = c;
+        const ClosestPoints c = triangle_distance(tri_a, other);
+        least = std::min(least, c.distance);
         if (c.distance < result_.distance) {
           result_.distance = c.distance;
           result_.tri_a = a_.slot_triangle_id(sa);
@@ -169,24 +213,35 @@ class Traversal {
         }
       }
     }
-    push(ia, ib, da, db, best);
+    front_.push_back({ia, ib, static_cast<std::int16_t>(da), static_cast<std::int16_t>(db), least, Vec3::Zero(), now_});
   }
+
+  // Centroid and the farthest vertex from it.
+  static void bounding_sphere(const Triangle& t, Vec3* center, double* radius) {
+    *center = (t.v[0] + t.v[1] + t.v[2]) / 3.0;
+    *radius = std::sqrt(std::max({(t.v[0] - *center).squaredNorm(), (t.v[1] - *center).squaredNorm(),
+                                  (t.v[2] - *center).squaredNorm()}));
+  }
+
+  static constexpr int kMaxLeaf = 8;  // leaves larger than this are tested without the cache
 
   const RssBvh& a_;
   const RssBvh& b_;
   const Pose pose_;
   const int stop_depth_;
   FrontList& front_;
+  const FrontAging* aging_;
+  const double now_;
   DistanceResult result_;
 };
 
 }  // namespace
 
 DistanceResult distance_query(const RssBvh& a, const RssBvh& b, const Pose& a_to_b, const FrontList& start,
-                              int stop_depth, FrontList& front) {
-  return Traversal(a, b, a_to_b, stop_depth, front).run(start);
+                              int stop_depth, FrontList& front, const FrontAging* aging) {
+  return Traversal(a, b, a_to_b, stop_depth, front, aging).run(start);
 }
 
-FrontList root_front() { return {FrontNode{0, 0, 0, 0, 0.0, Vec3::Zero()}}; }
+FrontList root_front() { return {FrontNode{0, 0, 0, 0, 0.0, Vec3::Zero(), 0.0}}; }
 
 }  // namespace ccd

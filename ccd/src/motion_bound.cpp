@@ -22,7 +22,10 @@ double advancement_directional(const FrontList& front, const RssBvh& moving, con
   for (const FrontNode& n : front) {
     const double room = n.distance - clearance;
     if (room <= 0.0) return 0.0;
-    const double bound = motion_bound_directional(velocity, n.normal, moving.node(n.a).radius_bound);
+    const double radius = moving.node(n.a).radius_bound;
+    // Without a slab (zero normal) only the undirected bound is safe.
+    const double bound = n.normal.squaredNorm() > 0.0 ? motion_bound_directional(velocity, n.normal, radius)
+                                                      : motion_bound_undirected(velocity, radius);
     if (bound > 0.0) step = std::min(step, room / bound);
   }
   return step;

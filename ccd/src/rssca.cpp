@@ -38,6 +38,7 @@ RssCaOptions rssca_options(const MethodSettings& settings) {
     else if (key == "upper_stop") o.upper_stop = parse_number(key, value, 0.0, 1.0);
     else if (key == "tracking") o.front_tracking = parse_switch(key, value);
     else if (key == "tracking_change") o.tracking_change = parse_number(key, value, 0.0, 1.0);
+    else if (key == "aging") o.front_aging = parse_switch(key, value);
     else if (key == "effective_radius") o.effective_radius = parse_switch(key, value);
     else if (key == "contact_margin") o.contact_margin = parse_number(key, value, 0.0, 0.999);
     else if (key == "max_iterations") o.max_iterations = static_cast<int>(parse_number(key, value, 1.0, 1e9));

@@ -20,7 +20,9 @@ void stage_exact(QueryState& state, const FrontList& upper_front, FrontList& fro
       return;
     }
     const FrontList& start = tracking ? front : upper_front;
-    const DistanceResult d = distance_query(state.moving, state.fixed, state.motion.at(state.t), start, kFullDepth, scratch);
+    const FrontAging aging{state.velocity, state.t};
+    const DistanceResult d = distance_query(state.moving, state.fixed, state.motion.at(state.t), start, kFullDepth,
+                                            scratch, options.front_aging ? &aging : nullptr);
     ++stats.iterations[2];
     stats.bv_tests += d.bv_tests;
     stats.tri_tests += d.tri_tests;

@@ -19,7 +19,9 @@ bool stage_upper(QueryState& state, FrontList& front, FrontList& scratch) {
       state.result.status = QueryStatus::iteration_limit;
       return false;
     }
-    const DistanceResult d = distance_query(state.moving, state.fixed, state.motion.at(state.t), front, level, scratch);
+    const FrontAging aging{state.velocity, state.t};
+    const DistanceResult d = distance_query(state.moving, state.fixed, state.motion.at(state.t), front, level, scratch,
+                                            state.options.front_aging ? &aging : nullptr);
     front.swap(scratch);
     ++stats.iterations[1];
     stats.bv_tests += d.bv_tests;

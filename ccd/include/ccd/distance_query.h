@@ -8,6 +8,7 @@
 #include "ccd/bvh.h"
 #include "ccd/front_list.h"
 #include "ccd/motion.h"
+#include "ccd/motion_bound.h"
 
 namespace ccd {
 
@@ -26,14 +27,25 @@ struct DistanceResult {
 // Stop depth that means "go down to the triangles".
 constexpr int kFullDepth = std::numeric_limits<std::int16_t>::max();
 
+// Lets a query skip re-testing a start pair whose stored bound, lowered by how far the
+// moving model can have moved since it held, still prunes the pair: over a time s the
+// geometry below node a moves at most s (|v| + |w| R_a) (thesis eq. 3.5 with the node's
+// radius), so the pair's distance, and the slab behind its normal, shrink by no more.
+struct FrontAging {
+  RelativeVelocity velocity;
+  double time;  // the time of `a_to_b` on the motion
+};
+
 // `a_to_b` maps the moving model's coordinates into the fixed model's frame. Nodes at
 // depth `stop_depth` are treated as leaves: the pair's RSS distance stands for its
 // geometry and no triangle is tested. With kFullDepth the result is the exact distance.
 // `start` must be a front of these two trees (one pair (0, 0) for a fresh query); the
 // pair with the smallest stored distance is traversed first, for an early tight bound.
 // The stopping front is written to `front` (cleared first; may not alias `start`).
+// Without `aging` every start pair is tested again.
 DistanceResult distance_query(const RssBvh& a, const RssBvh& b, const Pose& a_to_b,
-                              const FrontList& start, int stop_depth, FrontList& front);
+                              const FrontList& start, int stop_depth, FrontList& front,
+                              const FrontAging* aging = nullptr);
 
 // The front of a fresh query: the root pair.
 FrontList root_front();

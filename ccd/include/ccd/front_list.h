@@ -16,7 +16,9 @@ struct FrontNode {
   std::int16_t depth_a;
   std::int16_t depth_b;
   double distance;       // lower bound on the distance of the geometry below the pair
-  Vec3 normal;           // unit direction from a to b realising `distance` (fixed model frame)
+  Vec3 normal;           // unit normal of a slab of width `distance` between a and b (fixed model
+                         // frame); zero when the bound is not a slab (a leaf pair's triangles)
+  double time;           // the time on the motion at which `distance` and `normal` held
 };
 
 using FrontList = std::vector<FrontNode>;

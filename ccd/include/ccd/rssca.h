@@ -17,6 +17,9 @@ struct RssCaOptions {
   double upper_stop = 0.75;          // ... and ends after an iteration at upper_stop * h
   bool front_tracking = true;        // stage 3 restarts from its own last front (3.5.1)
   double tracking_change = 0.2;      // ... while the front changes by less than this fraction
+  // A front pair whose bound from an earlier iteration, lowered by how far the model can
+  // have moved since, still exceeds the minimum is kept without a new test (FrontAging).
+  bool front_aging = true;
   bool effective_radius = true;      // stage 3 step from the front's radii (3.5.2), else eq. 3.5
   // Stage 3 steps keep a guaranteed clearance of contact_margin * threshold, so the models
   // never touch before the reported time; a motion whose distance dips to at most
@@ -27,7 +30,7 @@ struct RssCaOptions {
 };
 
 // Reads "key=value" settings (stage1, stage2, upper_start, upper_stop, tracking,
-// tracking_change, effective_radius, contact_margin, max_iterations, leaf_size); throws
+// tracking_change, aging, effective_radius, contact_margin, max_iterations, leaf_size); throws
 // std::invalid_argument naming an unknown key or a bad value.
 RssCaOptions rssca_options(const MethodSettings& settings);
 
