@@ -19,7 +19,7 @@ class Traversal {
   DistanceResult run(const FrontList& start) {
     front_.clear();
     if (start.empty()) return result_;
-    // Algorithm 3.3: the pair that held the minimum last time first, for a tight bound early.
+    // Algorithm 3.3: the entry that held the minimum last time first, for a tight bound early.
     const auto first = std::min_element(start.begin(), start.end(),
                                         [](const FrontNode& p, const FrontNode& q) { return p.distance < q.distance; });
     visit_start(*first);
@@ -29,24 +29,29 @@ class Traversal {
   }
 
  private:
-  // Keeps a start pair, untested, when its aged bound still exceeds the minimum so far.
-  bool still_pruned(const FrontNode& node) {
+  // Keeps a start entry, untested, when its aged bound still exceeds the minimum so far.
+  bool still_pruned(const FrontNode& entry) {
     if (aging_ == nullptr) return false;
-    const double aged = node.distance - motion_bound_undirected(aging_->velocity, a_.node(node.a).radius_bound) *
-                                            (now_ - node.time);
+    const double aged = entry.distance - motion_bound_undirected(aging_->velocity, entry.radius_a) * (now_ - entry.time);
     if (!(aged > result_.distance)) return false;
-    front_.push_back(node);
+    front_.push_back(entry);
     front_.back().distance = aged;
     front_.back().time = now_;
     ++result_.kept_front_nodes;
     return true;
   }
 
-  void visit_start(const FrontNode& node) {
+  void visit_start(const FrontNode& entry) {
     const std::size_t before = front_.size();
-    visit(node.a, node.b, node.depth_a, node.depth_b,
-          bv_distance(node.a, node.b, result_.distance, terminal(node.a, node.b, node.depth_a, node.depth_b)));
-    if (front_.size() == before + 1 && front_.back().a == node.a && front_.back().b == node.b) ++result_.kept_front_nodes;
+    if (entry.triangle_pair()) {
+      triangle_pair(entry.a, entry.b);
+    } else {
+      const bool exact = terminal(entry.a, entry.b, entry.depth_a, entry.depth_b);
+      visit(entry.a, entry.b, entry.depth_a, entry.depth_b, bv_distance(entry.a, entry.b, result_.distance, exact));
+    }
+    const FrontNode* last = front_.size() == before + 1 ? &front_.back() : nullptr;
+    if (last != nullptr && last->a == entry.a && last->b == entry.b && last->triangle_pair() == entry.triangle_pair())
+      ++result_.kept_front_nodes;
   }
 
   // A lower bound on the distance of a pair's geometry, with the direction it holds in.
@@ -102,11 +107,13 @@ class Traversal {
     return {gap, side_a, side_a + gap * n};
   }
 
-  void push(std::int32_t ia, std::int32_t ib, int da, int db, const ClosestPoints& c) {
+  // da = FrontNode::kTrianglePair for a triangle pair.
+  void push(std::int32_t a, std::int32_t b, int da, int db, const ClosestPoints& c, float radius_a) {
     Vec3 normal = c.point_b - c.point_a;
     const double length = normal.norm();
     normal = length > 0.0 ? Vec3(normal / length) : Vec3::Zero();
-    front_.push_back({ia, ib, static_cast<std::int16_t>(da), static_cast<std::int16_t>(db), c.distance, normal, now_});
+    front_.push_back({a, b, static_cast<std::int16_t>(da), static_cast<std::int16_t>(db), radius_a, c.distance, normal,
+                      now_});
   }
 
   bool splittable(const RssNode& n, int depth) const { return !n.is_leaf() && depth < stop_depth_; }
@@ -120,20 +127,21 @@ class Traversal {
   static double node_size(const RssNode& n) { return n.length[0] + n.length[1] + 2.0f * n.radius; }
 
   void visit(std::int32_t ia, std::int32_t ib, int da, int db, const ClosestPoints& c) {
-    if (c.distance > result_.distance) {  // nothing below can beat the minimum so far
-      push(ia, ib, da, db, c);
-      return;
-    }
     const RssNode& na = a_.node(ia);
     const RssNode& nb = b_.node(ib);
+    if (c.distance > result_.distance) {  // nothing below can beat the minimum so far
+      push(ia, ib, da, db, c, na.radius_bound);
+      return;
+    }
     const bool split_a = splittable(na, da);
     const bool split_b = splittable(nb, db);
     if (!split_a && !split_b) {
-      if (stop_depth_ == kFullDepth) {
-        leaf_pair(ia, ib, da, db);
+      if (stop_depth_ == kFullDepth) {  // two leaves: their triangle pairs are the BVTT's leaves
+        for (std::int32_t sa = na.first; sa < na.first + na.count; ++sa)
+          for (std::int32_t sb = nb.first; sb < nb.first + nb.count; ++sb) triangle_pair(sa, sb);
       } else {  // a pair at the stop depth: its volume distance stands for its geometry
         result_.distance = std::min(result_.distance, c.distance);
-        push(ia, ib, da, db, c);
+        push(ia, ib, da, db, c, na.radius_bound);
       }
       return;
     }
@@ -162,58 +170,42 @@ class Traversal {
     visit(pair[1 - near][0], pair[1 - near][1], depth[1 - near][0], depth[1 - near][1], cf);
   }
 
-  // A leaf pair: the exact distance of its triangle pairs, skipping a pair whose bounding
-  // spheres are already farther apart than the minimum so far. The front keeps the least
-  // bound over the pairs (exact or sphere); its normal is left zero, as the union of a
-  // leaf's triangles is not convex and so has no slab.
-  void leaf_pair(std::int32_t ia, std::int32_t ib, int da, int db) {
-    const RssNode& na = a_.node(ia);
-    const RssNode& nb = b_.node(ib);
-    Triangle tri_b[kMaxLeaf];
-    Vec3 center_b[kMaxLeaf];
-    double radius_b[kMaxLeaf];
-    const int count_b = std::min<int>(nb.count, kMaxLeaf);
-    for (int k = 0; k < count_b; ++k) {
-      const auto& t = b_.slot_triangle(nb.first + k);
-      tri_b[k] = Triangle{{b_.vertex(t[0]), b_.vertex(t[1]), b_.vertex(t[2])}};
-      bounding_sphere(tri_b[k], &center_b[k], &radius_b[k]);
+  // A BVTT leaf: the exact triangle distance, unless the triangles' bounding spheres are
+  // already farther apart than the minimum so far. Either way a slab between two convex
+  // sets, so the entry's normal serves the directional bound too.
+  void triangle_pair(std::int32_t sa, std::int32_t sb) {
+    const auto& ta = a_.slot_triangle(sa);
+    const auto& tb = b_.slot_triangle(sb);
+    const Triangle tri_a{{pose_.apply(a_.vertex(ta[0])), pose_.apply(a_.vertex(ta[1])), pose_.apply(a_.vertex(ta[2]))}};
+    const Triangle tri_b{{b_.vertex(tb[0]), b_.vertex(tb[1]), b_.vertex(tb[2])}};
+    const float radius_a = round_up(std::sqrt(std::max(
+        {a_.vertex(ta[0]).squaredNorm(), a_.vertex(ta[1]).squaredNorm(), a_.vertex(ta[2]).squaredNorm()})));
+    Vec3 center_a, center_b;
+    double ra, rb;
+    bounding_sphere(tri_a, &center_a, &ra);
+    bounding_sphere(tri_b, &center_b, &rb);
+    const Vec3 between = center_b - center_a;
+    const double reach = result_.distance + ra + rb;
+    if (between.squaredNorm() > reach * reach) {
+      const double length = between.norm();
+      push(sa, sb, FrontNode::kTrianglePair, 0, slab(center_a, between / length, length - ra - rb, ra), radius_a);
+      return;
     }
-    double least = INFINITY;
-    for (std::int32_t sa = na.first; sa < na.first + na.count; ++sa) {
-      const auto& ta = a_.slot_triangle(sa);
-      const Triangle tri_a{{pose_.apply(a_.vertex(ta[0])), pose_.apply(a_.vertex(ta[1])), pose_.apply(a_.vertex(ta[2]))}};
-      Vec3 center_a;
-      double radius_a;
-      bounding_sphere(tri_a, &center_a, &radius_a);
-      for (std::int32_t sb = nb.first; sb < nb.first + nb.count; ++sb) {
-        const int k = sb - nb.first;
-        Triangle other;
-        double sphere_gap;
-        if (k < count_b) {
-          other = tri_b[k];
-          sphere_gap = (center_a - center_b[k]).norm() - radius_a - radius_b[k];
-        } else {
-          const auto& t = b_.slot_triangle(sb);
-          other = Triangle{{b_.vertex(t[0]), b_.vertex(t[1]), b_.vertex(t[2])}};
-          sphere_gap = -INFINITY;
-        }
-        if (sphere_gap > result_.distance) {
-          least = std::min(least, sphere_gap);
-          continue;
-        }
-        ++result_.tri_tests;
-        const ClosestPoints c = triangle_distance(tri_a, other);
-        least = std::min(least, c.distance);
-        if (c.distance < result_.distance) {
-          result_.distance = c.distance;
-          result_.tri_a = a_.slot_triangle_id(sa);
-          result_.tri_b = b_.slot_triangle_id(sb);
-          result_.point_a = c.point_a;
-          result_.point_b = c.point_b;
-        }
-      }
+    ++result_.tri_tests;
+    const ClosestPoints c = triangle_distance(tri_a, tri_b);
+    if (c.distance < result_.distance) {
+      result_.distance = c.distance;
+      result_.tri_a = a_.slot_triangle_id(sa);
+      result_.tri_b = b_.slot_triangle_id(sb);
+      result_.point_a = c.point_a;
+      result_.point_b = c.point_b;
     }
-    front_.push_back({ia, ib, static_cast<std::int16_t>(da), static_cast<std::int16_t>(db), least, Vec3::Zero(), now_});
+    push(sa, sb, FrontNode::kTrianglePair, 0, c, radius_a);
+  }
+
+  static float round_up(double x) {
+    const float f = static_cast<float>(x);
+    return static_cast<double>(f) >= x ? f : std::nextafter(f, INFINITY);
   }
 
   // Centroid and the farthest vertex from it.
@@ -222,8 +214,6 @@ class Traversal {
     *radius = std::sqrt(std::max({(t.v[0] - *center).squaredNorm(), (t.v[1] - *center).squaredNorm(),
                                   (t.v[2] - *center).squaredNorm()}));
   }
-
-  static constexpr int kMaxLeaf = 8;  // leaves larger than this are tested without the cache
 
   const RssBvh& a_;
   const RssBvh& b_;
@@ -242,6 +232,8 @@ DistanceResult distance_query(const RssBvh& a, const RssBvh& b, const Pose& a_to
   return Traversal(a, b, a_to_b, stop_depth, front, aging).run(start);
 }
 
-FrontList root_front() { return {FrontNode{0, 0, 0, 0, 0.0, Vec3::Zero(), 0.0}}; }
+FrontList root_front(const RssBvh& moving) {
+  return {FrontNode{0, 0, 0, 0, moving.node(0).radius_bound, 0.0, Vec3::Zero(), 0.0}};
+}
 
 }  // namespace ccd

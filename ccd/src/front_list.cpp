@@ -10,7 +10,9 @@ namespace ccd {
 double front_change(const FrontList& previous, const FrontList& current) {
   if (current.empty()) return 0.0;
   auto key = [](const FrontNode& n) {
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(n.a)) << 32) | static_cast<std::uint32_t>(n.b);
+    // a and b are non-negative, so bit 63 is free to tell triangle pairs from node pairs.
+    const std::uint64_t pair = (static_cast<std::uint64_t>(n.a) << 32) | static_cast<std::uint32_t>(n.b);
+    return n.triangle_pair() ? pair | (std::uint64_t{1} << 63) : pair;
   };
   std::vector<std::uint64_t> p, c;
   p.reserve(previous.size());

@@ -16,34 +16,34 @@ double motion_bound_undirected(const RelativeVelocity& velocity, double radius_b
   return velocity.linear.norm() + velocity.angular.norm() * radius_bound;
 }
 
-double advancement_directional(const FrontList& front, const RssBvh& moving, const RelativeVelocity& velocity,
-                               double clearance) {
+double advancement_directional(const FrontList& front, const RelativeVelocity& velocity, double clearance) {
   double step = std::numeric_limits<double>::infinity();
   for (const FrontNode& n : front) {
     const double room = n.distance - clearance;
     if (room <= 0.0) return 0.0;
-    const double radius = moving.node(n.a).radius_bound;
-    // Without a slab (zero normal) only the undirected bound is safe.
-    const double bound = n.normal.squaredNorm() > 0.0 ? motion_bound_directional(velocity, n.normal, radius)
-                                                      : motion_bound_undirected(velocity, radius);
+    // A positive distance always comes with a slab normal; without one, undirected is safe.
+    const double bound = n.normal.squaredNorm() > 0.0 ? motion_bound_directional(velocity, n.normal, n.radius_a)
+                                                      : motion_bound_undirected(velocity, n.radius_a);
     if (bound > 0.0) step = std::min(step, room / bound);
   }
   return step;
 }
 
-double advancement_effective_radius(const FrontList& front, const RssBvh& moving, const RelativeVelocity& velocity,
-                                    double clearance, double distance, double* effective_radius) {
+double advancement_effective_radius(const FrontList& front, const RelativeVelocity& velocity, double clearance,
+                                    double* effective_radius) {
   double step = std::numeric_limits<double>::infinity();
+  double least = std::numeric_limits<double>::infinity();
   for (const FrontNode& n : front) {
     const double room = n.distance - clearance;
     if (room <= 0.0) return 0.0;
-    const double bound = motion_bound_undirected(velocity, moving.node(n.a).radius_bound);
+    least = std::min(least, n.distance);
+    const double bound = motion_bound_undirected(velocity, n.radius_a);
     if (bound > 0.0) step = std::min(step, room / bound);
   }
   if (effective_radius != nullptr) {
     const double w = velocity.angular.norm();
     *effective_radius = (w > 0.0 && std::isfinite(step))
-                            ? std::max(0.0, ((distance - clearance) / step - velocity.linear.norm()) / w)
+                            ? std::max(0.0, ((least - clearance) / step - velocity.linear.norm()) / w)
                             : 0.0;
   }
   return step;

@@ -27,6 +27,13 @@ double parse_number(const std::string& key, const std::string& value, double lo,
   return x;
 }
 
+ExactStepBound parse_exact_bound(const std::string& value) {
+  if (value == "radius") return ExactStepBound::model_radius;
+  if (value == "effective") return ExactStepBound::effective_radius;
+  if (value == "directional") return ExactStepBound::directional;
+  throw std::invalid_argument("rssca setting exact_bound=" + value + ": expected radius, effective or directional");
+}
+
 }  // namespace
 
 RssCaOptions rssca_options(const MethodSettings& settings) {
@@ -39,7 +46,7 @@ RssCaOptions rssca_options(const MethodSettings& settings) {
     else if (key == "tracking") o.front_tracking = parse_switch(key, value);
     else if (key == "tracking_change") o.tracking_change = parse_number(key, value, 0.0, 1.0);
     else if (key == "aging") o.front_aging = parse_switch(key, value);
-    else if (key == "effective_radius") o.effective_radius = parse_switch(key, value);
+    else if (key == "exact_bound") o.exact_bound = parse_exact_bound(value);
     else if (key == "contact_margin") o.contact_margin = parse_number(key, value, 0.0, 0.999);
     else if (key == "max_iterations") o.max_iterations = static_cast<int>(parse_number(key, value, 1.0, 1e9));
     else if (key == "leaf_size") o.bvh.max_leaf_triangles = static_cast<int>(parse_number(key, value, 1.0, 64.0));
@@ -65,7 +72,7 @@ CcdResult RssCa::query(const CcdQuery& query) {
   if (options_.upper_stage) {
     if (!stage_upper(state, upper_front_, scratch_front_)) return result;
   } else {
-    upper_front_ = root_front();
+    upper_front_ = root_front(*moving_);
   }
   stage_exact(state, *start, exact_front_, scratch_front_);
   if (result.collide) {

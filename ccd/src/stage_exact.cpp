@@ -39,11 +39,17 @@ void stage_exact(QueryState& state, const FrontList& upper_front, FrontList& fro
     }
     if (at_end) return;  // no contact in [0, 1]
 
-    double step;
-    if (options.effective_radius) {
-      step = advancement_effective_radius(scratch, state.moving, state.velocity, clearance, d.distance, nullptr);
-    } else {
-      step = undirected_bound > 0.0 ? (d.distance - clearance) / undirected_bound : INFINITY;  // eq. 3.5
+    double step = INFINITY;
+    switch (options.exact_bound) {
+      case ExactStepBound::model_radius:  // eq. 3.5
+        if (undirected_bound > 0.0) step = (d.distance - clearance) / undirected_bound;
+        break;
+      case ExactStepBound::effective_radius:
+        step = advancement_effective_radius(scratch, state.velocity, clearance);
+        break;
+      case ExactStepBound::directional:
+        step = advancement_directional(scratch, state.velocity, clearance);
+        break;
     }
     if (options.front_tracking) {
       // Thesis 3.5.1: keep tracking while the front changes little between iterations.

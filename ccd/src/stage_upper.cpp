@@ -12,7 +12,7 @@ bool stage_upper(QueryState& state, FrontList& front, FrontList& scratch) {
   int level = static_cast<int>(state.options.upper_start * h);
   const int last_level = std::max(level, static_cast<int>(state.options.upper_stop * h));
   QueryStats& stats = state.result.stats;
-  front = root_front();
+  front = root_front(state.moving);
   double previous = std::numeric_limits<double>::infinity();
   for (;;) {
     if (state.out_of_iterations()) {
@@ -28,7 +28,7 @@ bool stage_upper(QueryState& state, FrontList& front, FrontList& scratch) {
     // Below the threshold the volumes no longer separate anything: the exact stage decides.
     if (d.distance <= state.threshold) return true;
     // Clearance = threshold: no time where the models come within it is stepped over.
-    const double step = advancement_directional(front, state.moving, state.velocity, state.threshold);
+    const double step = advancement_directional(front, state.velocity, state.threshold);
     if (state.t + step >= 1.0) return false;
     state.t += step;
     if (level >= last_level) return true;

@@ -39,7 +39,7 @@ struct FrontAging {
 // `a_to_b` maps the moving model's coordinates into the fixed model's frame. Nodes at
 // depth `stop_depth` are treated as leaves: the pair's RSS distance stands for its
 // geometry and no triangle is tested. With kFullDepth the result is the exact distance.
-// `start` must be a front of these two trees (one pair (0, 0) for a fresh query); the
+// `start` must be a front of these two trees (root_front() for a fresh query); the
 // pair with the smallest stored distance is traversed first, for an early tight bound.
 // The stopping front is written to `front` (cleared first; may not alias `start`).
 // Without `aging` every start pair is tested again.
@@ -48,6 +48,6 @@ DistanceResult distance_query(const RssBvh& a, const RssBvh& b, const Pose& a_to
                               const FrontAging* aging = nullptr);
 
 // The front of a fresh query: the root pair.
-FrontList root_front();
+FrontList root_front(const RssBvh& moving);
 
 }  // namespace ccd

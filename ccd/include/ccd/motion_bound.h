@@ -2,7 +2,6 @@
 // that each bound is conservative is in ccd/README.md ("Why the steps are safe").
 #pragma once
 
-#include "ccd/bvh.h"
 #include "ccd/front_list.h"
 #include "ccd/types.h"
 
@@ -22,17 +21,15 @@ double motion_bound_directional(const RelativeVelocity& velocity, const Vec3& no
 // origin: |v| + r |w|.
 double motion_bound_undirected(const RelativeVelocity& velocity, double radius_bound);
 
-// Largest time step after which every front pair is still at least `clearance` apart,
-// each pair bounded by eq. 3.4 with its own normal and node radius (stage 2). Infinity
-// when no pair can close in.
-double advancement_directional(const FrontList& front, const RssBvh& moving,
-                               const RelativeVelocity& velocity, double clearance);
+// Largest time step after which every front entry is still at least `clearance` apart,
+// each entry bounded by eq. 3.4 with its own slab normal and radius (stage 2, and stage 3
+// with the directional bound). Infinity when no entry can close in.
+double advancement_directional(const FrontList& front, const RelativeVelocity& velocity, double clearance);
 
-// The same with the undirected bound of each pair's own moving node (stage 3 with the
-// maximum effective radius, thesis 3.5.2). `effective_radius` receives the radius r for
-// which (d_min - clearance) / (|v| + r |w|) equals the step.
-double advancement_effective_radius(const FrontList& front, const RssBvh& moving,
-                                    const RelativeVelocity& velocity, double clearance,
-                                    double distance, double* effective_radius);
+// The same with the undirected bound of each entry's own radius (stage 3 with the maximum
+// effective radius, thesis 3.5.2). `effective_radius`, when given, receives the radius r
+// for which eq. 3.5 with the front's least distance gives the same step.
+double advancement_effective_radius(const FrontList& front, const RelativeVelocity& velocity, double clearance,
+                                    double* effective_radius = nullptr);
 
 }  // namespace ccd

@@ -9,6 +9,13 @@
 
 namespace ccd {
 
+// How stage 3 bounds its step.
+enum class ExactStepBound {
+  model_radius,      // thesis eq. 3.5 with the moving model's radius
+  effective_radius,  // thesis 3.5.2: each front entry's own radius (default)
+  directional,       // each front entry's own slab, eq. 3.4 as in stage 2 (not in the thesis)
+};
+
 // Every technique can be switched off or tuned, for the ablations.
 struct RssCaOptions {
   bool sphere_stage = true;          // stage 1: bounding spheres (thesis 3.3)
@@ -20,7 +27,7 @@ struct RssCaOptions {
   // A front pair whose bound from an earlier iteration, lowered by how far the model can
   // have moved since, still exceeds the minimum is kept without a new test (FrontAging).
   bool front_aging = true;
-  bool effective_radius = true;      // stage 3 step from the front's radii (3.5.2), else eq. 3.5
+  ExactStepBound exact_bound = ExactStepBound::effective_radius;
   // Stage 3 steps keep a guaranteed clearance of contact_margin * threshold, so the models
   // never touch before the reported time; a motion whose distance dips to at most
   // (1 + contact_margin) / 2 * threshold is never stepped over (ccd/README.md).
@@ -30,7 +37,7 @@ struct RssCaOptions {
 };
 
 // Reads "key=value" settings (stage1, stage2, upper_start, upper_stop, tracking,
-// tracking_change, aging, effective_radius, contact_margin, max_iterations, leaf_size); throws
+// tracking_change, aging, exact_bound (radius, effective, directional), contact_margin, max_iterations, leaf_size); throws
 // std::invalid_argument naming an unknown key or a bad value.
 RssCaOptions rssca_options(const MethodSettings& settings);
 
