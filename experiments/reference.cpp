@@ -1,0 +1,130 @@
+#include "reference.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <vector>
+
+#include "fcl_distance_oracle.h"
+
+namespace experiments {
+
+ReferenceOracle::ReferenceOracle(const ccd::Mesh& moving, const ccd::Mesh& fixed)
+    : fcl_(std::make_unique<baselines::FclDistanceOracle>(moving, fixed)), moving_radius_(0.0) {
+  for (const auto& t : moving.triangles)
+    for (std::int32_t v : t) moving_radius_ = std::max(moving_radius_, moving.vertices[v].norm());
+}
+
+ReferenceOracle::~ReferenceOracle() = default;
+
+double ReferenceOracle::distance_at(const ccd::CcdQuery& query, double t) {
+  return fcl_->distance(query.moving.at(t), query.fixed);
+}
+
+namespace {
+
+// The earliest time in [t0, t1] at which `hit` holds, given the distance and the speed
+// bound, by certified subdivision (ReferenceOracle). `hit` is false at t0.
+class EarliestSearch {
+ public:
+  EarliestSearch(std::function<double(double)> distance, std::function<bool(double, double)> hit, double target,
+                 double speed, double resolution)
+      : distance_(std::move(distance)), hit_(std::move(hit)), target_(target), speed_(speed),
+        resolution_(resolution) {}
+
+  // -1 when `hit` holds nowhere in (t0, t1] (up to the uncertain intervals).
+  double run(double t0, double d0, double t1, double d1, bool hit1) {
+    const double found = search(t0, d0, t1, d1, hit1);
+    // The intervals just before the answer are its own resolution, not a doubt.
+    for (double end : uncertain_ends_)
+      if (found < 0.0 || end < found - 2.0 * resolution_) ++uncertain;
+    return found;
+  }
+
+  int uncertain = 0;
+  long calls = 0;
+
+ private:
+  double search(double a, double da, double b, double db, bool hit_b) {
+    if (!hit_b && (da + db - speed_ * (b - a)) / 2.0 > target_) return -1.0;  // certified clear
+    if (b - a < resolution_) {
+      if (hit_b) return b;
+      uncertain_ends_.push_back(b);
+      return -1.0;
+    }
+    const double m = 0.5 * (a + b);
+    const double dm = distance_(m);
+    ++calls;
+    const bool hit_m = hit_(m, dm);
+    const double left = search(a, da, m, dm, hit_m);
+    if (left >= 0.0) return left;
+    if (hit_m) return m;
+    return search(m, dm, b, db, hit_b);
+  }
+
+  std::function<double(double)> distance_;
+  std::function<bool(double, double)> hit_;
+  double target_, speed_, resolution_;
+  std::vector<double> uncertain_ends_;
+};
+
+}  // namespace
+
+ReferenceAnswer ReferenceOracle::answer(const ccd::CcdQuery& query, double resolution) {
+  const auto start = std::chrono::steady_clock::now();
+  ReferenceAnswer out;
+  // The motion seen from the fixed model: |v| + |w| R bounds every point's speed.
+  const ccd::LinearMotion relative = query.moving.relative_to(query.fixed);
+  const double speed = relative.linear_velocity().norm() + relative.angular_velocity().norm() * moving_radius_;
+  auto distance = [&](double t) { return distance_at(query, t); };
+
+  const double d0 = distance(0.0), d1 = distance(1.0);
+  out.distance_calls = 2;
+  // t_thr: the first time the distance is at most the threshold.
+  auto within = [&](double, double d) { return d <= query.threshold; };
+  EarliestSearch thr(distance, within, query.threshold, speed, resolution);
+  out.t_thr = d0 <= query.threshold ? 0.0 : thr.run(0.0, d0, 1.0, d1, within(1.0, d1));
+  out.distance_calls += thr.calls;
+  out.uncertain_intervals += thr.uncertain;
+
+  // t_touch: never before t_thr; the collision test decides touching, the distance certifies.
+  if (out.t_thr >= 0.0) {
+    auto touching = [&](double t, double d) { return d <= 0.0 || fcl_->touching(query.moving.at(t), query.fixed); };
+    const double a = out.t_thr, da = distance(a);
+    if (touching(a, da)) {
+      out.t_touch = a;
+    } else {
+      EarliestSearch touch(distance, touching, 0.0, speed, resolution);
+      out.t_touch = touch.run(a, da, 1.0, d1, touching(1.0, d1));
+      out.distance_calls += touch.calls + 1;
+      out.uncertain_intervals += touch.uncertain;
+    }
+  }
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+Verdict classify(const ReferenceAnswer& reference, const ccd::CcdResult& result, double distance_at_toc,
+                 double threshold) {
+  if (result.status != ccd::QueryStatus::ok) return Verdict::gave_up;
+  if (!result.collide) return reference.t_thr >= 0.0 ? Verdict::missed : Verdict::correct;
+  // The reference distance at the reported time decides whether a contact is there at all.
+  if (distance_at_toc > threshold) return reference.t_thr >= 0.0 ? Verdict::early : Verdict::false_contact;
+  if (reference.t_touch >= 0.0 && result.toc >= reference.t_touch) return Verdict::late;
+  return Verdict::correct;
+}
+
+const char* verdict_name(Verdict v) {
+  switch (v) {
+    case Verdict::correct: return "correct";
+    case Verdict::missed: return "missed";
+    case Verdict::false_contact: return "false_contact";
+    case Verdict::early: return "early";
+    case Verdict::late: return "late";
+    case Verdict::gave_up: return "gave_up";
+  }
+  return "?";
+}
+
+}  // namespace experiments
