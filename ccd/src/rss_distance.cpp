@@ -83,10 +83,10 @@ ClosestPoints rectangle_distance(const Rss& rss_a, const Rss& rss_b) {
 ClosestPoints rss_distance(const Rss& a, const Rss& b) {
   ClosestPoints c = rectangle_distance(a, b);
   const double gap = c.distance - a.radius - b.radius;
-  if (gap <= 0.0) {
-    c.distance = 0.0;
-    c.point_b = c.point_a;
-    return c;
+  if (gap <= 0.0) {  // overlapping: a common point lies on the segment between the cores
+    const double reach = a.radius + b.radius;
+    const Vec3 common = reach > 0.0 ? Vec3(c.point_a + (a.radius / reach) * (c.point_b - c.point_a)) : c.point_a;
+    return {0.0, common, common};
   }
   const Vec3 n = (c.point_b - c.point_a) / c.distance;
   c.point_a += a.radius * n;
