@@ -1,0 +1,482 @@
+// The RSS hierarchy (every volume holds its triangles, every triangle in one leaf) and
+// the distance query over two hierarchies (exact against all triangle pairs, fronts that
+// cover every pair once and can be restarted from without losing exactness).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <random>
+#include <tuple>
+
+#include "ccd/bvh.h"
+#include "ccd/distance_query.h"
+#include "ccd/triangle_distance.h"
+#include "test_support.h"
+
+using namespace ccd_test;
+using ccd::FrontList;
+using ccd::RssBvh;
+
+namespace {
+
+// Triangle slots below a node, and the depth of every node, by walking the tree.
+struct TreeWalk {
+  std::vector<std::vector<std::int32_t>> slots;  // per node
+  std::vector<int> depth;                         // per node; -1 if unreachable
+  std::vector<int> visits;                        // per node
+  int max_depth = 0;
+};
+
+TreeWalk walk(const RssBvh& bvh) {
+  TreeWalk w;
+  const auto n = bvh.nodes().size();
+  w.slots.resize(n);
+  w.depth.assign(n, -1);
+  w.visits.assign(n, 0);
+  // Post-order by explicit recursion; trees here are at most a few thousand nodes deep.
+  std::function<void(std::int32_t, int)> visit = [&](std::int32_t i, int d) {
+    ASSERT_GE(i, 0);
+    ASSERT_LT(static_cast<std::size_t>(i), n);
+    ++w.visits[i];
+    w.depth[i] = d;
+    w.max_depth = std::max(w.max_depth, d);
+    const ccd::RssNode& node = bvh.node(i);
+    if (node.is_leaf()) {
+      for (std::int32_t s = node.first; s < node.first + node.count; ++s) w.slots[i].push_back(s);
+      return;
+    }
+    ASSERT_EQ(node.count, 0);
+    visit(node.first, d + 1);
+    visit(node.first + 1, d + 1);
+    for (int c = 0; c < 2; ++c)
+      w.slots[i].insert(w.slots[i].end(), w.slots[node.first + c].begin(), w.slots[node.first + c].end());
+  };
+  visit(0, 0);
+  return w;
+}
+
+void expect_valid_hierarchy(const Mesh& mesh, const ccd::BvhOptions& options) {
+  const RssBvh bvh(mesh, options);
+  const TreeWalk w = walk(bvh);
+  if (::testing::Test::HasFatalFailure()) return;
+  EXPECT_EQ(w.max_depth, bvh.depth());
+  const auto n = static_cast<std::int32_t>(mesh.triangles.size());
+
+  // Every node reached once; every slot in exactly one leaf; slots map onto the mesh.
+  std::vector<int> in_leaf(static_cast<std::size_t>(n), 0);
+  for (std::size_t i = 0; i < bvh.nodes().size(); ++i) {
+    EXPECT_EQ(w.visits[i], 1) << "node " << i;
+    const ccd::RssNode& node = bvh.node(static_cast<std::int32_t>(i));
+    if (!node.is_leaf()) continue;
+    EXPECT_LE(node.count, options.max_leaf_triangles) << "leaf " << i;
+    for (std::int32_t s = node.first; s < node.first + node.count; ++s) {
+      ASSERT_GE(s, 0);
+      ASSERT_LT(s, n);
+      ++in_leaf[static_cast<std::size_t>(s)];
+    }
+  }
+  std::vector<int> id_seen(static_cast<std::size_t>(n), 0);
+  for (std::int32_t s = 0; s < n; ++s) {
+    EXPECT_EQ(in_leaf[static_cast<std::size_t>(s)], 1) << "slot " << s;
+    const std::int32_t id = bvh.slot_triangle_id(s);
+    ASSERT_GE(id, 0);
+    ASSERT_LT(id, n);
+    ++id_seen[static_cast<std::size_t>(id)];
+    EXPECT_EQ(bvh.slot_triangle(s), mesh.triangles[static_cast<std::size_t>(id)]);
+  }
+  for (std::int32_t t = 0; t < n; ++t) EXPECT_EQ(id_seen[static_cast<std::size_t>(t)], 1) << "triangle " << t;
+
+  // Every node's volume holds the vertices of its triangles; radius_bound bounds |x|.
+  for (std::size_t i = 0; i < bvh.nodes().size(); ++i) {
+    const ccd::RssNode& node = bvh.node(static_cast<std::int32_t>(i));
+    const ccd::Rss rss = node.rss();
+    int outside = 0;
+    for (std::int32_t s : w.slots[i])
+      for (std::int32_t v : bvh.slot_triangle(s)) {
+        const Vec3& x = mesh.vertices[static_cast<std::size_t>(v)];
+        EXPECT_EQ(bvh.vertex(v), x);
+        // rssca.h's promise: exact for the volume the queries use.
+        if (ccd::rectangle_point_distance(rss, x) > rss.radius) ++outside;
+        EXPECT_LE(point_rectangle_distance(x, rss), rss.radius + 1e-12 * (1.0 + x.norm()));
+        EXPECT_GE(static_cast<double>(node.radius_bound), x.norm()) << "node " << i;
+      }
+    EXPECT_EQ(outside, 0) << "node " << i << ": vertices outside its RSS";
+  }
+  // The two whole-model spheres.
+  const double reach = max_vertex_norm(mesh);
+  EXPECT_GE(bvh.origin_sphere_radius(), reach);
+  for (const auto& t : mesh.triangles)
+    for (std::int32_t v : t)
+      EXPECT_LE((mesh.vertices[static_cast<std::size_t>(v)] - bvh.sphere_center()).norm(), bvh.sphere_radius() * (1 + 1e-12));
+  EXPECT_GT(bvh.memory_bytes(), 0u);
+}
+
+// A soup with the awkward cases: duplicates, shared edges by three, zero-area triangles.
+Mesh awkward_soup(std::uint32_t seed) {
+  Mesh mesh = random_triangle_soup(300, 20.0, 6.0, seed);
+  const std::size_t originals = mesh.triangles.size();
+  for (std::size_t i = 0; i < 40; ++i) mesh.triangles.push_back(mesh.triangles[i * 7 % originals]);  // duplicates
+  const auto base = static_cast<std::int32_t>(mesh.vertices.size());
+  mesh.vertices.push_back(Vec3(0, 0, 0));
+  mesh.vertices.push_back(Vec3(5, 0, 0));
+  mesh.vertices.push_back(Vec3(2, 3, 0));
+  mesh.vertices.push_back(Vec3(2, -3, 1));
+  mesh.vertices.push_back(Vec3(2, 0, 4));
+  mesh.vertices.push_back(Vec3(2.5, 0, 0));  // on the edge 0-1: a collinear triangle
+  for (std::int32_t k = 2; k <= 4; ++k) mesh.triangles.push_back({base, base + 1, base + k});  // a fin of three
+  mesh.triangles.push_back({base, base + 5, base + 1});  // zero area, collinear
+  mesh.triangles.push_back({base + 2, base + 2, base + 2});  // a point
+  mesh.triangles.push_back({base + 3, base + 4, base + 4});  // a segment
+  return mesh;
+}
+
+// The minimum over all triangle pairs, a's triangles moved by a_to_b.
+PairDistance all_pairs(const Mesh& a, const Mesh& b, const Pose& a_to_b) { return exhaustive_distance(a, a_to_b, b, Pose()); }
+
+// `brute` is the minimum over all pairs (exhaustive, or culled by exact sphere bounds).
+void expect_exact_distance(const Mesh& a, const Mesh& b, const Pose& a_to_b, const ccd::DistanceResult& r,
+                           const PairDistance& brute) {
+  EXPECT_NEAR(r.distance, brute.distance, 1e-9 * std::max(1.0, brute.distance));
+  ASSERT_GE(r.tri_a, 0);
+  ASSERT_GE(r.tri_b, 0);
+  ASSERT_LT(static_cast<std::size_t>(r.tri_a), a.triangles.size());
+  ASSERT_LT(static_cast<std::size_t>(r.tri_b), b.triangles.size());
+  // The reported pair and points realise the distance (points in the fixed model's frame).
+  const Triangle ta = triangle_at(a, static_cast<std::size_t>(r.tri_a), a_to_b);
+  const Triangle tb = triangle_at(b, static_cast<std::size_t>(r.tri_b), Pose());
+  EXPECT_NEAR(ccd::triangle_distance(ta, tb).distance, r.distance, 1e-9 * std::max(1.0, r.distance));
+  EXPECT_LE(point_triangle_distance(r.point_a, ta), 1e-9);
+  EXPECT_LE(point_triangle_distance(r.point_b, tb), 1e-9);
+  EXPECT_NEAR((r.point_a - r.point_b).norm(), r.distance, 1e-9);
+}
+
+// The triangle slots below one side of a front entry: a node's, or the entry's own slot
+// when the entry is a single triangle pair.
+const std::vector<std::int32_t>& entry_slots(const TreeWalk& w, bool triangle_pair, std::int32_t index,
+                                             std::vector<std::int32_t>* single) {
+  if (!triangle_pair) return w.slots[static_cast<std::size_t>(index)];
+  single->assign(1, index);
+  return *single;
+}
+
+// Every pair of triangle slots lies below exactly one front entry.
+void expect_front_covers_every_pair_once(const RssBvh& a, const RssBvh& b, const FrontList& front) {
+  const TreeWalk wa = walk(a), wb = walk(b);
+  const std::size_t na = wa.slots[0].size(), nb = wb.slots[0].size();
+  std::vector<int> count(na * nb, 0);
+  std::vector<std::int32_t> single_a, single_b;
+  for (const ccd::FrontNode& f : front) {
+    ASSERT_GE(f.a, 0);
+    ASSERT_GE(f.b, 0);
+    if (f.triangle_pair()) {
+      ASSERT_LT(static_cast<std::size_t>(f.a), na);
+      ASSERT_LT(static_cast<std::size_t>(f.b), nb);
+    } else {
+      ASSERT_LT(static_cast<std::size_t>(f.a), a.nodes().size());
+      ASSERT_LT(static_cast<std::size_t>(f.b), b.nodes().size());
+      EXPECT_EQ(f.depth_a, wa.depth[f.a]) << "front node's depth of a";
+      EXPECT_EQ(f.depth_b, wb.depth[f.b]) << "front node's depth of b";
+    }
+    for (std::int32_t sa : entry_slots(wa, f.triangle_pair(), f.a, &single_a))
+      for (std::int32_t sb : entry_slots(wb, f.triangle_pair(), f.b, &single_b))
+        ++count[static_cast<std::size_t>(sa) * nb + static_cast<std::size_t>(sb)];
+  }
+  int missing = 0, repeated = 0;
+  for (int c : count) {
+    missing += c == 0;
+    repeated += c > 1;
+  }
+  EXPECT_EQ(missing, 0) << "triangle pairs below no front entry";
+  EXPECT_EQ(repeated, 0) << "triangle pairs below several front entries";
+}
+
+// Each front entry's distance is a lower bound on its triangle pairs (what CA steps rely
+// on), its normal a unit vector when the sides are apart, and its radius_a bounds |x| over
+// the moving side's vertices.
+void expect_front_bounds_its_pairs(const Mesh& ma, const RssBvh& a, const Mesh& mb, const RssBvh& b,
+                                   const Pose& a_to_b, const FrontList& front) {
+  const TreeWalk wa = walk(a), wb = walk(b);
+  std::vector<std::int32_t> single_a, single_b;
+  for (const ccd::FrontNode& f : front) {
+    double below = INFINITY, reach = 0.0;
+    for (std::int32_t sa : entry_slots(wa, f.triangle_pair(), f.a, &single_a)) {
+      for (std::int32_t v : a.slot_triangle(sa)) reach = std::max(reach, a.vertex(v).norm());
+      for (std::int32_t sb : entry_slots(wb, f.triangle_pair(), f.b, &single_b))
+        below = std::min(below, ccd::triangle_distance(triangle_at(ma, a.slot_triangle_id(sa), a_to_b),
+                                                       triangle_at(mb, b.slot_triangle_id(sb), Pose()))
+                                    .distance);
+    }
+    EXPECT_LE(f.distance, below + 1e-9) << "front entry (" << f.a << ", " << f.b << ")";
+    EXPECT_GE(f.radius_a, reach) << "front entry (" << f.a << ", " << f.b << ")";
+    const double n = f.normal.norm();
+    if (f.distance > 0.0) {
+      EXPECT_NEAR(n, 1.0, 1e-9);
+    } else {
+      EXPECT_TRUE(n == 0.0 || std::abs(n - 1.0) < 1e-9);
+    }
+  }
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- hierarchy
+
+TEST(RssBvh, VolumesHoldTheirTrianglesOnRandomSoups) {
+  std::uint32_t seed = 1;
+  for (int count : {300, 1000, 3000})
+    for (int leaf : {1, 2, 4}) {
+      SCOPED_TRACE("soup of " + std::to_string(count) + ", leaves of " + std::to_string(leaf));
+      ccd::BvhOptions options;
+      options.max_leaf_triangles = leaf;
+      expect_valid_hierarchy(random_triangle_soup(count, 50.0, 10.0, seed++), options);
+    }
+}
+
+TEST(RssBvh, VolumesHoldTheirTrianglesOnClosedMeshes) {
+  for (int leaf : {1, 2, 4}) {
+    ccd::BvhOptions options;
+    options.max_leaf_triangles = leaf;
+    expect_valid_hierarchy(sphere_mesh(30.0, 12, 20), options);
+    expect_valid_hierarchy(torus_mesh(30.0, 8.0, 24, 12), options);
+    expect_valid_hierarchy(box_mesh(Vec3(10, 20, 30), 5), options);
+  }
+}
+
+TEST(RssBvh, VolumesHoldTheirTrianglesOnNonManifoldSoups) {
+  for (int leaf : {1, 2, 4}) {
+    ccd::BvhOptions options;
+    options.max_leaf_triangles = leaf;
+    expect_valid_hierarchy(awkward_soup(7), options);
+  }
+  // Far from the origin, where single-precision rounding of the nodes is largest.
+  Mesh far = random_triangle_soup(500, 5.0, 2.0, 8);
+  for (Vec3& v : far.vertices) v += Vec3(1000.0, -2000.0, 500.0);
+  expect_valid_hierarchy(far, {});
+}
+
+TEST(RssBvh, TinyMeshes) {
+  Mesh one;
+  one.vertices = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+  one.triangles = {{0, 1, 2}};
+  expect_valid_hierarchy(one, {});
+  Mesh point;
+  point.vertices = {Vec3(3, 3, 3)};
+  point.triangles = {{0, 0, 0}};
+  expect_valid_hierarchy(point, {});
+}
+
+TEST(RssBvh, RejectsBadInput) {
+  EXPECT_THROW(RssBvh{Mesh()}, ccd::InputError);
+  ccd::BvhOptions options;
+  options.max_leaf_triangles = 0;
+  EXPECT_THROW(RssBvh(sphere_mesh(1.0, 4, 6), options), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------- distance query
+
+TEST(DistanceQuery, ExactAgainstAllTrianglePairs) {
+  std::mt19937 rng(31);
+  const Mesh a = random_triangle_soup(250, 15.0, 6.0, 32);
+  const Mesh b = awkward_soup(33);
+  int overlapping = 0;
+  for (int leaf : {1, 2, 4}) {
+    ccd::BvhOptions options;
+    options.max_leaf_triangles = leaf;
+    const RssBvh bvh_a(a, options), bvh_b(b, options);
+    for (int i = 0; i < 12; ++i) {
+      // From deep overlap to well apart.
+      const Pose a_to_b{random_rotation(rng), random_unit_vector(rng) * uniform(rng, 0.0, 70.0)};
+      SCOPED_TRACE("leaf " + std::to_string(leaf) + " pose " + describe(a_to_b));
+      FrontList front;
+      const ccd::DistanceResult r = ccd::distance_query(bvh_a, bvh_b, a_to_b, ccd::root_front(bvh_a), ccd::kFullDepth, front);
+      overlapping += r.distance == 0.0;
+      expect_exact_distance(a, b, a_to_b, r, all_pairs(a, b, a_to_b));
+      EXPECT_GT(r.tri_tests, 0);
+      EXPECT_GT(r.bv_tests, 0);
+    }
+  }
+  EXPECT_GT(overlapping, 0);
+}
+
+TEST(DistanceQuery, ClosedMeshesNearContact) {
+  // Two spheres just apart: many triangle pairs are nearly as close as the closest.
+  const Mesh a = sphere_mesh(10.0, 12, 16), b = torus_mesh(20.0, 5.0, 20, 10);
+  const RssBvh bvh_a(a), bvh_b(b);
+  std::mt19937 rng(34);
+  for (int i = 0; i < 12; ++i) {
+    const Vec3 direction = random_unit_vector(rng);
+    // About touching the torus's outer rim, in a random direction.
+    const Pose a_to_b{random_rotation(rng), direction * (25.0 + 10.0 + uniform(rng, -1.0, 1e-2))};
+    FrontList front;
+    const ccd::DistanceResult r = ccd::distance_query(bvh_a, bvh_b, a_to_b, ccd::root_front(bvh_a), ccd::kFullDepth, front);
+    expect_exact_distance(a, b, a_to_b, r, all_pairs(a, b, a_to_b));
+  }
+}
+
+TEST(DistanceQuery, RestartingFromAFrontIsExact) {
+  std::mt19937 rng(41);
+  const Mesh a = random_triangle_soup(300, 15.0, 6.0, 42);
+  const Mesh b = torus_mesh(20.0, 6.0, 20, 10);
+  const RssBvh bvh_a(a), bvh_b(b);
+  const CulledDistance culled(a, b);
+  for (int i = 0; i < 15; ++i) {
+    const ccd::LinearMotion m = random_shoot_motion(rng, 40.0, 10.0);
+    FrontList front, next;
+    double t = 0.0;
+    ccd::distance_query(bvh_a, bvh_b, m.at(t), ccd::root_front(bvh_a), ccd::kFullDepth, front);
+    // Follow the motion with small and large jumps, each restart from the last front.
+    for (int k = 0; k < 8; ++k) {
+      t += uniform(rng, 0.0, k % 2 ? 0.01 : 0.3);
+      const Pose pose = m.at(std::min(t, 1.0));
+      SCOPED_TRACE(describe(m) + " t=" + std::to_string(t));
+      FrontList fresh_front;
+      const ccd::DistanceResult fresh =
+          ccd::distance_query(bvh_a, bvh_b, pose, ccd::root_front(bvh_a), ccd::kFullDepth, fresh_front);
+      const ccd::DistanceResult reused = ccd::distance_query(bvh_a, bvh_b, pose, front, ccd::kFullDepth, next);
+      EXPECT_DOUBLE_EQ(reused.distance, fresh.distance);
+      expect_exact_distance(a, b, pose, reused, culled(pose, Pose()));
+      front.swap(next);
+    }
+  }
+}
+
+TEST(DistanceQuery, RestartingWithFrontAgingIsExact) {
+  // Aging keeps a start entry untested when its bound, lowered by how far the model can
+  // have moved since, still prunes: the distance must stay exactly the fresh one.
+  std::mt19937 rng(43);
+  const Mesh a = random_triangle_soup(300, 15.0, 6.0, 44);
+  const Mesh b = torus_mesh(20.0, 6.0, 20, 10);
+  const RssBvh bvh_a(a), bvh_b(b);
+  const CulledDistance culled(a, b);
+  int kept = 0;
+  for (int i = 0; i < 15; ++i) {
+    const ccd::LinearMotion m = random_shoot_motion(rng, 40.0, 10.0, uniform(rng, -M_PI, M_PI));
+    const ccd::RelativeVelocity velocity{m.linear_velocity(), m.angular_velocity()};
+    for (int level : {3, ccd::kFullDepth}) {
+      double t = uniform(rng, 0.0, 0.3);
+      ccd::FrontAging aging{velocity, t};
+      FrontList front, next;
+      ccd::distance_query(bvh_a, bvh_b, m.at(t), ccd::root_front(bvh_a), level, front, &aging);
+      for (int k = 0; k < 8; ++k) {
+        t = std::min(1.0, t + uniform(rng, 0.0, k % 2 ? 0.002 : 0.1));
+        aging.time = t;
+        const Pose pose = m.at(t);
+        SCOPED_TRACE(describe(m) + " t=" + std::to_string(t) + " level " + std::to_string(level));
+        FrontList fresh_front;
+        const ccd::DistanceResult fresh =
+            ccd::distance_query(bvh_a, bvh_b, pose, ccd::root_front(bvh_a), level, fresh_front);
+        const ccd::DistanceResult aged = ccd::distance_query(bvh_a, bvh_b, pose, front, level, next, &aging);
+        kept += static_cast<int>(aged.kept_front_nodes);
+        if (level == ccd::kFullDepth) {
+          EXPECT_DOUBLE_EQ(aged.distance, fresh.distance);
+          expect_exact_distance(a, b, pose, aged, culled(pose, Pose()));
+        } else {
+          // Above the leaves both are lower bounds on the exact distance.
+          EXPECT_LE(aged.distance, culled(pose, Pose()).distance + 1e-9);
+        }
+        front.swap(next);
+      }
+    }
+  }
+  EXPECT_GT(kept, 0) << "aging should have kept some entries";
+}
+
+TEST(DistanceQuery, AgedFrontsStillCoverAndBound) {
+  std::mt19937 rng(45);
+  const Mesh a = random_triangle_soup(40, 8.0, 4.0, 46);
+  const Mesh b = torus_mesh(10.0, 3.0, 8, 4);
+  const RssBvh bvh_a(a), bvh_b(b);
+  for (int i = 0; i < 10; ++i) {
+    const ccd::LinearMotion m = random_shoot_motion(rng, 25.0, 5.0, uniform(rng, -M_PI, M_PI));
+    ccd::FrontAging aging{{m.linear_velocity(), m.angular_velocity()}, 0.2};
+    FrontList front, next;
+    ccd::distance_query(bvh_a, bvh_b, m.at(aging.time), ccd::root_front(bvh_a), ccd::kFullDepth, front, &aging);
+    for (int k = 0; k < 4; ++k) {
+      aging.time += uniform(rng, 0.0, 0.05);
+      const Pose pose = m.at(aging.time);
+      SCOPED_TRACE(describe(m) + " t=" + std::to_string(aging.time));
+      ccd::distance_query(bvh_a, bvh_b, pose, front, ccd::kFullDepth, next, &aging);
+      expect_front_covers_every_pair_once(bvh_a, bvh_b, next);
+      expect_front_bounds_its_pairs(a, bvh_a, b, bvh_b, pose, next);
+      for (const ccd::FrontNode& f : next) EXPECT_EQ(f.time, aging.time) << "entries carry the time they hold at";
+      front.swap(next);
+    }
+  }
+}
+
+TEST(DistanceQuery, StopDepthFrontsAreLowerBoundsAndRestartExactly) {
+  std::mt19937 rng(51);
+  const Mesh a = random_triangle_soup(300, 15.0, 6.0, 52);
+  const Mesh b = sphere_mesh(15.0, 10, 16);
+  const RssBvh bvh_a(a), bvh_b(b);
+  const int h = std::max(bvh_a.depth(), bvh_b.depth());
+  for (int i = 0; i < 10; ++i) {
+    const Pose pose{random_rotation(rng), random_unit_vector(rng) * uniform(rng, 0.0, 50.0)};
+    const double exact = all_pairs(a, b, pose).distance;
+    FrontList previous = ccd::root_front(bvh_a);
+    for (int level = 0; level <= h; ++level) {
+      FrontList front;
+      // Deepening from the shallower front, as stage 2 does.
+      const ccd::DistanceResult r = ccd::distance_query(bvh_a, bvh_b, pose, previous, level, front);
+      EXPECT_LE(r.distance, exact + 1e-9) << "level " << level;
+      for (const ccd::FrontNode& f : front) {
+        if (f.triangle_pair()) continue;
+        EXPECT_LE(f.depth_a, level);
+        EXPECT_LE(f.depth_b, level);
+      }
+      FrontList exact_front;
+      const ccd::DistanceResult full = ccd::distance_query(bvh_a, bvh_b, pose, front, ccd::kFullDepth, exact_front);
+      EXPECT_NEAR(full.distance, exact, 1e-9 * std::max(1.0, exact)) << "level " << level;
+      previous.swap(front);
+    }
+  }
+}
+
+TEST(DistanceQuery, FrontsCoverEveryTrianglePairOnce) {
+  std::mt19937 rng(61);
+  const Mesh a = random_triangle_soup(40, 8.0, 4.0, 62);
+  const Mesh b = awkward_soup(63);
+  Mesh small_b;  // keep the pair count small: 40 x ~50
+  small_b.vertices = b.vertices;
+  small_b.triangles.assign(b.triangles.end() - 50, b.triangles.end());
+  for (int leaf : {1, 2, 4}) {
+    ccd::BvhOptions options;
+    options.max_leaf_triangles = leaf;
+    const RssBvh bvh_a(a, options), bvh_b(small_b, options);
+    const int h = std::max(bvh_a.depth(), bvh_b.depth());
+    for (int i = 0; i < 8; ++i) {
+      const Pose pose{random_rotation(rng), random_unit_vector(rng) * uniform(rng, 0.0, 30.0)};
+      SCOPED_TRACE("leaf " + std::to_string(leaf) + " " + describe(pose));
+      FrontList front;
+      ccd::distance_query(bvh_a, bvh_b, pose, ccd::root_front(bvh_a), ccd::kFullDepth, front);
+      expect_front_covers_every_pair_once(bvh_a, bvh_b, front);
+      expect_front_bounds_its_pairs(a, bvh_a, small_b, bvh_b, pose, front);
+      // A front restarted at another pose, and fronts at each stop depth.
+      const Pose other{random_rotation(rng), random_unit_vector(rng) * uniform(rng, 0.0, 30.0)};
+      FrontList moved;
+      ccd::distance_query(bvh_a, bvh_b, other, front, ccd::kFullDepth, moved);
+      expect_front_covers_every_pair_once(bvh_a, bvh_b, moved);
+      expect_front_bounds_its_pairs(a, bvh_a, small_b, bvh_b, other, moved);
+      for (int level = 0; level <= h; level += 2) {
+        FrontList shallow;
+        ccd::distance_query(bvh_a, bvh_b, pose, ccd::root_front(bvh_a), level, shallow);
+        expect_front_covers_every_pair_once(bvh_a, bvh_b, shallow);
+        expect_front_bounds_its_pairs(a, bvh_a, small_b, bvh_b, pose, shallow);
+      }
+    }
+  }
+}
+
+TEST(DistanceQuery, EmptyStartFrontAndSameTreeBothSides) {
+  const Mesh a = sphere_mesh(5.0, 8, 10);
+  const RssBvh bvh(a);
+  FrontList front;
+  const ccd::DistanceResult none = ccd::distance_query(bvh, bvh, Pose(), FrontList(), ccd::kFullDepth, front);
+  EXPECT_TRUE(std::isinf(none.distance));
+  EXPECT_TRUE(front.empty());
+  // One hierarchy on both sides (RssCa shares it when both models are the same mesh).
+  const Pose apart{Mat3::Identity(), Vec3(10.5, 0.3, 0.0)};
+  const ccd::DistanceResult r = ccd::distance_query(bvh, bvh, apart, ccd::root_front(bvh), ccd::kFullDepth, front);
+  expect_exact_distance(a, a, apart, r, all_pairs(a, a, apart));
+}

@@ -1,0 +1,712 @@
+// RSS-CA against an independent, certified reference (exhaustive triangle distances and
+// time subdivision with the undirected speed bound), in the sense of scenario.md: no
+// false contact, no touching before the reported time, no missed contact. A motion whose
+// minimum distance lies between (1 + contact_margin) / 2 * threshold and the threshold may
+// be answered either way (rssca.h); such answers are counted, not failed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <random>
+
+#include "ccd/mesh.h"
+#include "ccd/rssca.h"
+#include "ccd/triangle_distance.h"
+#include "test_support.h"
+
+using namespace ccd_test;
+using ccd::CcdQuery;
+using ccd::CcdResult;
+using ccd::LinearMotion;
+using ccd::RssCa;
+using ccd::RssCaOptions;
+using Kind = MotionReference::Kind;
+
+namespace {
+
+constexpr double kThreshold = 1e-3;  // scenario.md: 1e-5 of the models' diameter of 100
+
+Mesh normalized(Mesh m) {
+  ccd::normalize_mesh(m);
+  return m;
+}
+
+// Small models of the scenario's size (bounding-box diagonal 100), a few hundred triangles.
+Mesh small_sphere() { return normalized(sphere_mesh(1.0, 10, 16)); }        // 288 triangles
+Mesh small_torus() { return normalized(torus_mesh(3.0, 1.0, 16, 10)); }     // 320 triangles
+Mesh small_soup() { return normalized(random_triangle_soup(300, 20.0, 12.0, 77)); }
+
+// A polygon soup with the cases manifold code gets wrong: a fin of three triangles on one
+// edge, duplicated triangles, and zero-area triangles standing proud of the surface (a
+// needle, a lone point, a collinear sliver) where they are the first thing to touch.
+Mesh non_manifold_soup() {
+  Mesh m = box_mesh(Vec3(20, 15, 10), 3);
+  const std::size_t box_triangles = m.triangles.size();
+  for (std::size_t i = 0; i < box_triangles; i += 5) m.triangles.push_back(m.triangles[i]);  // duplicates
+  auto add = [&](const Vec3& x) {
+    m.vertices.push_back(x);
+    return static_cast<std::int32_t>(m.vertices.size() - 1);
+  };
+  // Fin: three triangles on the top edge y = 15, z = 10.
+  const std::int32_t e0 = add(Vec3(-20, 15, 10)), e1 = add(Vec3(20, 15, 10));
+  m.triangles.push_back({e0, e1, add(Vec3(0, 25, 10))});
+  m.triangles.push_back({e0, e1, add(Vec3(0, 22, 18))});
+  m.triangles.push_back({e0, e1, add(Vec3(0, 15, 22))});
+  // Needle (zero area: two vertices at one position) out of a corner.
+  const std::int32_t corner = add(Vec3(20, -15, -10)), tip = add(Vec3(34, -25, -20));
+  m.triangles.push_back({corner, tip, tip});
+  // A lone point and a collinear sliver, off the surface.
+  const std::int32_t dust = add(Vec3(-30, 0, 0));
+  m.triangles.push_back({dust, dust, dust});
+  m.triangles.push_back({add(Vec3(0, -30, -5)), add(Vec3(0, -30, 0)), add(Vec3(0, -30, 5))});
+  return normalized(m);
+}
+
+// Counts of the outcomes, for the log: how much of each case a test really exercised.
+struct Tally {
+  int queries = 0;
+  int contacts = 0;
+  int clean_misses = 0;  // reference: the distance stays above the threshold
+  int band_misses = 0;   // no contact reported, minimum within the tolerated band
+  std::int64_t evaluations = 0;
+};
+
+void log_tally(const std::string& what, const Tally& t) {
+  std::cout << "[ tally    ] " << what << ": " << t.queries << " queries, " << t.contacts << " contacts, "
+            << t.clean_misses << " clean misses, " << t.band_misses << " misses in the tolerated band, "
+            << t.evaluations << " reference distance evaluations\n";
+}
+
+// Checks one RSS-CA answer against the reference, as scenario.md defines correctness.
+void expect_correct_answer(const Mesh& moving, const Mesh& fixed, const CulledDistance& distance,
+                           const CcdQuery& query, const CcdResult& result, double contact_margin, Tally* tally) {
+  SCOPED_TRACE(describe(query));
+  ++tally->queries;
+  ASSERT_EQ(result.status, ccd::QueryStatus::ok) << "the query gave up";
+  const MotionReference reference(distance, moving, query);
+  if (result.collide) {
+    ++tally->contacts;
+    ASSERT_GE(result.toc, 0.0);
+    ASSERT_LE(result.toc, 1.0);
+    const PairDistance at_toc = reference.at(result.toc);
+    EXPECT_LE(at_toc.distance, query.threshold)
+        << "false contact: the distance at toc = " << result.toc << " is " << at_toc.distance;
+    EXPECT_NEAR(result.distance, at_toc.distance, 1e-9) << "the reported distance is not the distance at toc";
+    // The reported pair realises the distance; the points are world points on it.
+    ASSERT_GE(result.tri_moving, 0);
+    ASSERT_GE(result.tri_fixed, 0);
+    ASSERT_LT(static_cast<std::size_t>(result.tri_moving), moving.triangles.size());
+    ASSERT_LT(static_cast<std::size_t>(result.tri_fixed), fixed.triangles.size());
+    const Triangle tri_moving = triangle_at(moving, static_cast<std::size_t>(result.tri_moving), query.moving.at(result.toc));
+    const Triangle tri_fixed = triangle_at(fixed, static_cast<std::size_t>(result.tri_fixed), query.fixed);
+    EXPECT_NEAR(ccd::triangle_distance(tri_moving, tri_fixed).distance, result.distance, 1e-9)
+        << "the reported triangle pair does not realise the reported distance";
+    EXPECT_LE(point_triangle_distance(result.point_moving, tri_moving), 1e-9)
+        << "point_moving is not a world point of triangle tri_moving";
+    EXPECT_LE(point_triangle_distance(result.point_fixed, tri_fixed), 1e-9)
+        << "point_fixed is not a world point of triangle tri_fixed";
+    EXPECT_NEAR((result.point_moving - result.point_fixed).norm(), result.distance, 1e-9);
+    // The models never touch before the reported time (t_c < t_touch).
+    if (result.toc > 0.0) {
+      const MotionReference::Crossing touch = reference.first_time_at_most(0.0, 0.0, result.toc);
+      EXPECT_EQ(touch.kind, Kind::none) << "the models touch, or cannot be certified apart, near t = " << touch.t
+                                        << ", before toc = " << result.toc;
+    }
+  } else {
+    EXPECT_EQ(result.toc, 1.0) << "toc is 1 when there is no contact";
+    const double must_detect = 0.5 * (1.0 + contact_margin) * query.threshold;
+    const MotionReference::Crossing hit = reference.first_time_at_most(must_detect);
+    if (hit.kind == Kind::found) {
+      ADD_FAILURE() << "missed contact: the distance is " << reference.at(hit.t).distance << " at t = " << hit.t
+                    << " (at most " << must_detect << " must be detected)";
+    } else {
+      const MotionReference::Crossing near = hit.kind == Kind::unresolved ? hit : reference.first_time_at_most(query.threshold);
+      if (near.kind == Kind::none) {
+        ++tally->clean_misses;
+      } else {
+        ++tally->band_misses;
+      }
+    }
+  }
+  tally->evaluations += reference.evaluations();
+}
+
+// Runs every query through one RssCa (so state kept between queries is exercised too).
+Tally run_and_check(const Mesh& moving, const Mesh& fixed, const std::vector<CcdQuery>& queries,
+                    const RssCaOptions& options = {}) {
+  RssCa method(moving, fixed, options);
+  const CulledDistance distance(moving, fixed);
+  Tally tally;
+  for (const CcdQuery& q : queries) {
+    const CcdResult r = method.query(q);
+    expect_correct_answer(moving, fixed, distance, q, r, options.contact_margin, &tally);
+  }
+  return tally;
+}
+
+// Scenario "shoot" queries: B turned at the origin (sometimes moved off it), A flying past
+// with the scenario's jitter of 25 (most collide); two in three paths are also moved
+// sideways by 40 to 90, for misses and near misses.
+std::vector<CcdQuery> shoot_queries(std::uint32_t seed, int count) {
+  std::mt19937 rng(seed);
+  std::vector<CcdQuery> queries;
+  for (int i = 0; i < count; ++i) {
+    CcdQuery q;
+    q.moving = random_shoot_motion(rng, 150.0, 25.0);
+    if (i % 3 != 0) {
+      const Vec3 direction = q.moving.linear_velocity().normalized();
+      Vec3 side = random_unit_vector(rng);
+      side = (side - side.dot(direction) * direction).normalized();
+      const double offset = uniform(rng, 40.0, 90.0);
+      q.moving.start.translation += offset * side;
+      q.moving.end_translation += offset * side;
+    }
+    q.fixed.rotation = random_rotation(rng);
+    if (i % 4 == 0) q.fixed.translation = random_vector(rng, 10.0);
+    q.threshold = kThreshold;
+    queries.push_back(q);
+  }
+  return queries;
+}
+
+CcdQuery make_query(const LinearMotion& moving, const Pose& fixed = Pose()) {
+  CcdQuery q;
+  q.moving = moving;
+  q.fixed = fixed;
+  q.threshold = kThreshold;
+  return q;
+}
+
+// Two cubes of half side 25 stood on a corner: B's corner points up at height 25 sqrt 3,
+// A's points down. With A's centre at height 50 sqrt 3 + gap, the corners are `gap`
+// apart when A is right above B; spinning A about the vertical through its centre leaves
+// its lowest corner in place.
+struct CornerPair {
+  Mesh cube = box_mesh(Vec3(25, 25, 25), 4);
+  Mat3 corner_up = ccd::Quat::FromTwoVectors(Vec3(1, 1, 1).normalized(), Vec3::UnitZ()).toRotationMatrix();
+  Mat3 corner_down = ccd::Quat::FromTwoVectors(Vec3(1, 1, 1).normalized(), -Vec3::UnitZ()).toRotationMatrix();
+  double corner_height = 25.0 * std::sqrt(3.0);
+
+  // A passes over B along x (from -x_reach to +x_reach), `gap` above it at the closest.
+  CcdQuery pass_over(double gap, double x_reach, double spin, const Pose& frame) const {
+    LinearMotion local;
+    local.start.rotation = corner_down;
+    local.start.translation = Vec3(-x_reach, 0, 2 * corner_height + gap);
+    local.end_translation = Vec3(x_reach, 0, 2 * corner_height + gap);
+    local.spin_axis = Vec3::UnitZ();
+    local.spin_angle = spin;
+    Pose fixed = frame;
+    fixed.rotation = frame.rotation * corner_up;
+    return make_query(motion_in_frame(local, frame), fixed);
+  }
+  // A comes straight down onto B, from `start_gap` to `end_gap` (corner to corner).
+  CcdQuery come_down(double start_gap, double end_gap, const Pose& frame) const {
+    LinearMotion local;
+    local.start.rotation = corner_down;
+    local.start.translation = Vec3(0, 0, 2 * corner_height + start_gap);
+    local.end_translation = Vec3(0, 0, 2 * corner_height + end_gap);
+    local.spin_axis = Vec3::UnitZ();
+    local.spin_angle = 0.5;
+    Pose fixed = frame;
+    fixed.rotation = frame.rotation * corner_up;
+    return make_query(motion_in_frame(local, frame), fixed);
+  }
+};
+
+}  // namespace
+
+// ---------------------------------------------------------------- the reference itself
+
+TEST(Reference, CulledDistanceIsTheExhaustiveMinimum) {
+  std::mt19937 rng(1);
+  const Mesh a = small_torus(), b = non_manifold_soup();
+  const CulledDistance culled(a, b);
+  for (int i = 0; i < 20; ++i) {
+    const Pose pa{random_rotation(rng), random_unit_vector(rng) * uniform(rng, 0.0, 120.0)};
+    const Pose pb{random_rotation(rng), random_vector(rng, 5.0)};
+    EXPECT_EQ(culled(pa, pb).distance, exhaustive_distance(a, pa, b, pb).distance);
+  }
+}
+
+TEST(Reference, SubdivisionAgreesWithDenseSampling) {
+  // A certified answer must never be contradicted by a dense sampling of the motion.
+  const Mesh a = small_torus(), b = small_sphere();
+  const CulledDistance culled(a, b);
+  int found = 0;
+  for (const CcdQuery& q : shoot_queries(2, 4)) {
+    const MotionReference reference(culled, a, q);
+    const MotionReference::Crossing c = reference.first_time_at_most(q.threshold);
+    const double end = c.kind == Kind::none ? 1.0 : c.t - 1e-9;
+    if (c.kind == Kind::found) {
+      ++found;
+      EXPECT_LE(reference.at(c.t).distance, q.threshold);
+    }
+    for (int k = 0; k <= 500; ++k) EXPECT_GT(reference.at(end * k / 500.0).distance, q.threshold) << describe(q);
+  }
+  EXPECT_GT(found, 0);
+}
+
+// ---------------------------------------------------------------- random scenario queries
+
+TEST(RssCaRandom, TorusAgainstSphere) {
+  const Mesh moving = small_torus(), fixed = small_sphere();
+  const Tally t = run_and_check(moving, fixed, shoot_queries(10, 100));
+  log_tally("torus against sphere", t);
+  EXPECT_GT(t.contacts, 10);
+  EXPECT_GT(t.clean_misses, 5);
+}
+
+TEST(RssCaRandom, SoupAgainstTorus) {
+  const Mesh moving = small_soup(), fixed = small_torus();
+  const Tally t = run_and_check(moving, fixed, shoot_queries(11, 80));
+  log_tally("soup against torus", t);
+  EXPECT_GT(t.contacts, 10);
+}
+
+TEST(RssCaRandom, OneMeshOnBothSides) {
+  // The same Mesh object for both models: RssCa shares one hierarchy.
+  const Mesh torus = small_torus();
+  const Tally t = run_and_check(torus, torus, shoot_queries(12, 80));
+  log_tally("torus against itself", t);
+  EXPECT_GT(t.contacts, 10);
+}
+
+namespace {
+
+// The least distance along a query's motion, approximately: coarse samples (the exact
+// distance only where the cheap bound could beat the best), then golden section.
+PairDistance least_distance_along(const CulledDistance& distance, const CcdQuery& q, double* t_least) {
+  PairDistance best;
+  best.distance = INFINITY;
+  double t_best = 0.0;
+  for (int k = 0; k <= 200; ++k) {
+    const double t = k / 200.0;
+    if (distance.lower_bound(q.moving.at(t), q.fixed) >= best.distance) continue;
+    const PairDistance p = distance(q.moving.at(t), q.fixed);
+    if (p.distance < best.distance) best = p, t_best = t;
+  }
+  double lo = std::max(0.0, t_best - 0.005), hi = std::min(1.0, t_best + 0.005);
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  for (int i = 0; i < 28; ++i) {
+    const double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
+    if (distance(q.moving.at(a), q.fixed).distance < distance(q.moving.at(b), q.fixed).distance) hi = b;
+    else lo = a;
+  }
+  const PairDistance refined = distance(q.moving.at(0.5 * (lo + hi)), q.fixed);
+  if (refined.distance < best.distance) best = refined, t_best = 0.5 * (lo + hi);
+  *t_least = t_best;
+  return best;
+}
+
+// Moves the whole path along the closest direction until the least distance along the
+// motion is about `target`: queries that graze the threshold, on both sides of it.
+CcdQuery grazing(CcdQuery q, const CulledDistance& distance, double target) {
+  for (int round = 0; round < 3; ++round) {
+    double t = 0.0;
+    const PairDistance p = least_distance_along(distance, q, &t);
+    if (!(p.distance > 0.0)) break;
+    const Vec3 toward = (p.point_b - p.point_a) / p.distance;  // from the moving model to the fixed one
+    const double shift = p.distance - target;
+    q.moving.start.translation += shift * toward;
+    q.moving.end_translation += shift * toward;
+  }
+  return q;
+}
+
+std::vector<CcdQuery> grazing_queries(const CulledDistance& distance, std::uint32_t seed, int count) {
+  std::mt19937 rng(seed);
+  std::vector<CcdQuery> queries = shoot_queries(seed, count);
+  for (CcdQuery& q : queries) {
+    // Start from a clear miss, then bring the path in.
+    const Vec3 direction = q.moving.linear_velocity().normalized();
+    Vec3 side = random_unit_vector(rng);
+    side = (side - side.dot(direction) * direction).normalized();
+    q.moving.start.translation += 120.0 * side;
+    q.moving.end_translation += 120.0 * side;
+    q = grazing(q, distance, uniform(rng, 0.3, 1.6) * kThreshold);
+  }
+  return queries;
+}
+
+}  // namespace
+
+TEST(RssCaRandom, GrazingMotionsAroundTheThreshold) {
+  // Least distances from 0.3 to 1.6 thresholds: contacts that must be found, the band
+  // that may go either way, and near misses that must not be reported.
+  for (int pair = 0; pair < 2; ++pair) {
+    const Mesh moving = pair == 0 ? small_torus() : small_soup();
+    const Mesh fixed = pair == 0 ? small_sphere() : small_torus();
+    const CulledDistance distance(moving, fixed);
+    const Tally t = run_and_check(moving, fixed, grazing_queries(distance, 70 + pair, pair == 0 ? 15 : 25));
+    log_tally(pair == 0 ? "grazing, torus against sphere" : "grazing, soup against torus", t);
+    EXPECT_GT(t.contacts, 2);
+    EXPECT_GT(t.clean_misses + t.band_misses, 2);
+  }
+}
+
+// ---------------------------------------------------------------- each technique off
+
+struct Variant {
+  const char* name;
+  RssCaOptions options;
+};
+
+class RssCaTechniqueOff : public ::testing::TestWithParam<Variant> {};
+
+TEST_P(RssCaTechniqueOff, StillCorrect) {
+  const Mesh moving = small_torus(), fixed = small_soup();
+  const Tally t = run_and_check(moving, fixed, shoot_queries(20, 40), GetParam().options);
+  log_tally(GetParam().name, t);
+  EXPECT_GT(t.contacts, 5);
+}
+
+namespace {
+std::vector<Variant> technique_variants() {
+  std::vector<Variant> v;
+  RssCaOptions o;
+  o.sphere_stage = false;
+  v.push_back({"no_sphere_stage", o});
+  o = {};
+  o.upper_stage = false;
+  v.push_back({"no_upper_stage", o});
+  o = {};
+  o.front_tracking = false;
+  v.push_back({"no_front_tracking", o});
+  o = {};
+  o.front_aging = false;
+  v.push_back({"no_front_aging", o});
+  o = {};
+  o.exact_bound = ccd::ExactStepBound::model_radius;  // effective radius off: eq. 3.5
+  v.push_back({"model_radius_bound", o});
+  o = {};
+  o.exact_bound = ccd::ExactStepBound::directional;
+  v.push_back({"directional_bound", o});
+  o = {};
+  o.sphere_stage = o.upper_stage = o.front_tracking = o.front_aging = false;
+  o.exact_bound = ccd::ExactStepBound::model_radius;
+  v.push_back({"everything_off", o});
+  o = {};
+  o.contact_margin = 0.5;
+  v.push_back({"contact_margin_half", o});
+  o = {};
+  o.bvh.max_leaf_triangles = 1;
+  v.push_back({"leaf_size_1", o});
+  return v;
+}
+}  // namespace
+
+INSTANTIATE_TEST_SUITE_P(Options, RssCaTechniqueOff, ::testing::ValuesIn(technique_variants()),
+                         [](const ::testing::TestParamInfo<Variant>& info) { return std::string(info.param.name); });
+
+// ---------------------------------------------------------------- special motions
+
+TEST(RssCaMotion, PureTranslation) {
+  const Mesh moving = small_torus(), fixed = small_sphere();
+  std::vector<CcdQuery> queries = shoot_queries(30, 30);
+  for (CcdQuery& q : queries) q.moving.spin_angle = 0.0;
+  const Tally t = run_and_check(moving, fixed, queries);
+  log_tally("pure translation", t);
+  EXPECT_GT(t.contacts, 5);
+}
+
+TEST(RssCaMotion, PureRotation) {
+  // A long bar turning in place next to the sphere: only rotation brings them together.
+  const Mesh bar = normalized(box_mesh(Vec3(45, 5, 5), 3)), fixed = small_sphere();
+  std::mt19937 rng(31);
+  std::vector<CcdQuery> queries;
+  for (int i = 0; i < 30; ++i) {
+    LinearMotion m;
+    m.start.rotation = random_rotation(rng);
+    m.start.translation = random_unit_vector(rng) * uniform(rng, 32.0, 75.0);
+    m.end_translation = m.start.translation;
+    m.spin_axis = random_unit_vector(rng);
+    m.spin_angle = uniform(rng, M_PI / 4, M_PI);
+    queries.push_back(make_query(m, Pose{random_rotation(rng), Vec3::Zero()}));
+  }
+  const Tally t = run_and_check(bar, fixed, queries);
+  log_tally("pure rotation", t);
+  EXPECT_GT(t.contacts, 3);
+  EXPECT_GT(t.clean_misses, 3);
+}
+
+TEST(RssCaMotion, NoMotionAtAll) {
+  const Mesh moving = small_torus(), fixed = small_sphere();
+  const CulledDistance distance(moving, fixed);
+  RssCa method(moving, fixed);
+  std::mt19937 rng(32);
+  Tally tally;
+  int in_contact = 0;
+  for (int i = 0; i < 30; ++i) {
+    LinearMotion m;
+    m.start = Pose{random_rotation(rng), random_unit_vector(rng) * uniform(rng, 30.0, 90.0)};
+    m.end_translation = m.start.translation;
+    m.spin_angle = 0.0;
+    const CcdQuery q = make_query(m);
+    const CcdResult r = method.query(q);
+    // Standing still, the answer is decided at t = 0.
+    const double d = exhaustive_distance(moving, m.start, fixed, Pose()).distance;
+    in_contact += d <= kThreshold;
+    EXPECT_EQ(r.collide, d <= kThreshold) << describe(q) << " distance " << d;
+    if (r.collide) {
+      EXPECT_EQ(r.toc, 0.0);
+    }
+    expect_correct_answer(moving, fixed, distance, q, r, 0.9, &tally);
+  }
+  EXPECT_GT(in_contact, 0) << "some poses should be in contact";
+  EXPECT_LT(in_contact, 30) << "some poses should be apart";
+}
+
+TEST(RssCaMotion, TouchingAtTheStart) {
+  std::mt19937 rng(33);
+  const Pose frame{random_rotation(rng), random_vector(rng, 20.0)};
+  // Two overlapping spheres moving apart.
+  {
+    const Mesh sphere = small_sphere();
+    LinearMotion m;
+    m.start.translation = Vec3(30, 0, 0);
+    m.end_translation = Vec3(200, 0, 0);
+    m.spin_axis = Vec3::UnitY();
+    m.spin_angle = 0.7;
+    const CcdQuery q = make_query(motion_in_frame(m, frame), frame);
+    RssCa method(sphere, sphere);
+    const CcdResult r = method.query(q);
+    EXPECT_TRUE(r.collide);
+    EXPECT_EQ(r.toc, 0.0);
+    EXPECT_EQ(r.distance, 0.0);
+    Tally tally;
+    expect_correct_answer(sphere, sphere, CulledDistance(sphere, sphere), q, r, 0.9, &tally);
+  }
+  // Two cubes face to face (distance exactly 0), and 0.5e-3 apart, sliding apart.
+  for (double gap : {0.0, 0.5e-3}) {
+    const Mesh cube = box_mesh(Vec3(25, 25, 25), 4);
+    LinearMotion m;
+    m.start.translation = Vec3(50.0 + gap, 0, 0);
+    m.end_translation = Vec3(150, 40, 0);
+    m.spin_axis = Vec3::UnitX();
+    m.spin_angle = 0.3;
+    const CcdQuery q = make_query(motion_in_frame(m, frame), frame);
+    RssCa method(cube, cube);
+    const CcdResult r = method.query(q);
+    EXPECT_TRUE(r.collide) << "gap " << gap;
+    EXPECT_EQ(r.toc, 0.0) << "gap " << gap;
+    Tally tally;
+    expect_correct_answer(cube, cube, CulledDistance(cube, cube), q, r, 0.9, &tally);
+  }
+}
+
+TEST(RssCaMotion, CleanMisses) {
+  std::mt19937 rng(34);
+  // Paths far from each other.
+  {
+    const Mesh moving = small_torus(), fixed = small_sphere();
+    LinearMotion m = random_shoot_motion(rng);
+    const Vec3 side = m.linear_velocity().unitOrthogonal();
+    m.start.translation += 200.0 * side;
+    m.end_translation += 200.0 * side;
+    RssCa method(moving, fixed);
+    EXPECT_FALSE(method.query(make_query(m)).collide);
+  }
+  // A ball flying through the hole of a torus, spinning: the bounding spheres overlap
+  // throughout the passage, the models never come within the threshold.
+  const Mesh ball = sphere_mesh(12.0, 10, 16), ring = torus_mesh(35.0, 10.0, 24, 12);
+  const CulledDistance distance(ball, ring);
+  RssCa method(ball, ring);
+  for (int i = 0; i < 5; ++i) {
+    LinearMotion m;
+    m.start = Pose{random_rotation(rng), Vec3(uniform(rng, -3, 3), uniform(rng, -3, 3), -120)};
+    m.end_translation = Vec3(uniform(rng, -3, 3), uniform(rng, -3, 3), 120);
+    m.spin_axis = random_unit_vector(rng);
+    m.spin_angle = uniform(rng, 0, 2 * M_PI);
+    const Pose frame{random_rotation(rng), random_vector(rng, 50.0)};
+    const CcdQuery q = make_query(motion_in_frame(m, frame), frame);
+    const MotionReference reference(distance, ball, q);
+    ASSERT_EQ(reference.first_time_at_most(kThreshold).kind, Kind::none) << "test setup: the ball must miss";
+    EXPECT_FALSE(method.query(q).collide) << describe(q);
+  }
+}
+
+TEST(RssCaMotion, NearMissJustAboveTheThreshold) {
+  const CornerPair pair;
+  const CulledDistance distance(pair.cube, pair.cube);
+  RssCa method(pair.cube, pair.cube);
+  std::mt19937 rng(35);
+  for (double gap : {1.05e-3, 1.2e-3, 2e-3}) {
+    for (double spin : {0.0, M_PI / 4}) {
+      const Pose frame{random_rotation(rng), random_vector(rng, 30.0)};
+      const CcdQuery q = pair.pass_over(gap, 150.0, spin, frame);
+      const MotionReference reference(distance, pair.cube, q);
+      // The reference certifies that the distance stays above the threshold ...
+      ASSERT_EQ(reference.first_time_at_most(kThreshold).kind, Kind::none) << "gap " << gap << ": " << describe(q);
+      // ... and that it does come near it (the test is a near miss).
+      ASSERT_EQ(reference.first_time_at_most(gap + 1e-6).kind, Kind::found) << "gap " << gap;
+      const CcdResult r = method.query(q);
+      EXPECT_FALSE(r.collide) << "false contact at toc " << r.toc << " with distance " << r.distance << ", gap " << gap
+                              << ": " << describe(q);
+    }
+  }
+}
+
+TEST(RssCaMotion, NearHitClearlyBelowTheThreshold) {
+  const CornerPair pair;
+  const CulledDistance distance(pair.cube, pair.cube);
+  RssCa method(pair.cube, pair.cube);
+  std::mt19937 rng(36);
+  Tally tally;
+  for (double gap : {0.1e-3, 0.5e-3, 0.9e-3}) {
+    for (double spin : {0.0, M_PI / 4}) {
+      const Pose frame{random_rotation(rng), random_vector(rng, 30.0)};
+      const CcdQuery q = pair.pass_over(gap, 150.0, spin, frame);
+      const MotionReference reference(distance, pair.cube, q);
+      ASSERT_EQ(reference.first_time_at_most(0.95 * kThreshold).kind, Kind::found) << "gap " << gap;
+      const CcdResult r = method.query(q);
+      EXPECT_TRUE(r.collide) << "missed contact, gap " << gap << ": " << describe(q);
+      expect_correct_answer(pair.cube, pair.cube, distance, q, r, 0.9, &tally);
+    }
+  }
+  // Faces sliding past each other 0.5e-3 apart (many triangle pairs at the minimum).
+  const Mesh cube = box_mesh(Vec3(25, 25, 25), 4);
+  LinearMotion m;
+  m.start.translation = Vec3(-120, 10, 50.0005);
+  m.end_translation = Vec3(120, -10, 50.0005);
+  m.spin_axis = Vec3::UnitZ();
+  m.spin_angle = M_PI / 4;
+  const CcdQuery q = make_query(m);
+  RssCa faces(cube, cube);
+  const CcdResult r = faces.query(q);
+  EXPECT_TRUE(r.collide) << "missed contact of sliding faces";
+  expect_correct_answer(cube, cube, CulledDistance(cube, cube), q, r, 0.9, &tally);
+}
+
+TEST(RssCaMotion, ContactAtTheVeryEnd) {
+  const CornerPair pair;
+  const CulledDistance distance(pair.cube, pair.cube);
+  RssCa method(pair.cube, pair.cube);
+  std::mt19937 rng(37);
+  Tally tally;
+  const Pose frame{random_rotation(rng), random_vector(rng, 30.0)};
+  // Coming down to 0.5e-3 exactly at t = 1: contact in the last instants.
+  const CcdQuery hit = pair.come_down(60.0, 0.5e-3, frame);
+  const CcdResult r = method.query(hit);
+  EXPECT_TRUE(r.collide);
+  EXPECT_GT(r.toc, 0.99);
+  expect_correct_answer(pair.cube, pair.cube, distance, hit, r, 0.9, &tally);
+  // Stopping 1.5e-3 short: no contact.
+  const CcdQuery stop = pair.come_down(60.0, 1.5e-3, frame);
+  EXPECT_EQ(MotionReference(distance, pair.cube, stop).first_time_at_most(kThreshold).kind, Kind::none);
+  EXPECT_FALSE(method.query(stop).collide);
+}
+
+TEST(RssCaMotion, ThinFeaturesMovingFastDoNotTunnel) {
+  std::mt19937 rng(38);
+  Tally tally;
+  // A needle-thin triangle shot through a plate of two triangles, and a thin plate shot
+  // past a ball: at t = 0, 0.1, ..., 1 they are apart, so sampling ten steps tunnels.
+  Mesh needle;
+  needle.vertices = {Vec3(-50, 0, 0), Vec3(50, 0, 0), Vec3(0, 0.01, 0)};
+  needle.triangles = {{0, 1, 2}};
+  Mesh plate;
+  plate.vertices = {Vec3(-50, -50, 0), Vec3(50, -50, 0), Vec3(50, 50, 0), Vec3(-50, 50, 0)};
+  plate.triangles = {{0, 1, 2}, {0, 2, 3}};
+  const Mesh thin_box = box_mesh(Vec3(50, 50, 0.01), 4);
+  const Mesh ball = sphere_mesh(5.0, 8, 12);
+  struct Case {
+    const Mesh* moving;
+    const Mesh* fixed;
+    double z0;
+  };
+  for (const Case& c : {Case{&needle, &plate, -155.0}, Case{&thin_box, &ball, -157.0}}) {
+    for (int i = 0; i < 3; ++i) {
+      LinearMotion m;
+      m.start = Pose{Eigen::AngleAxisd(uniform(rng, 0.005, 0.02), random_unit_vector(rng)).toRotationMatrix(),
+                     Vec3(uniform(rng, -3, 3), uniform(rng, -3, 3), c.z0)};
+      m.end_translation = Vec3(uniform(rng, -3, 3), uniform(rng, -3, 3), c.z0 + 300.0);
+      m.spin_axis = Vec3::UnitZ();
+      m.spin_angle = uniform(rng, 0, M_PI);
+      const Pose frame{random_rotation(rng), random_vector(rng, 30.0)};
+      const CcdQuery q = make_query(motion_in_frame(m, frame), frame);
+      for (int k = 0; k <= 10; ++k)
+        ASSERT_GT(exhaustive_distance(*c.moving, q.moving.at(k / 10.0), *c.fixed, q.fixed).distance, kThreshold)
+            << "test setup: ten time samples must all miss";
+      const CulledDistance distance(*c.moving, *c.fixed);
+      ASSERT_EQ(MotionReference(distance, *c.moving, q).first_time_at_most(0.0).kind, Kind::found)
+          << "test setup: they must pass through each other";
+      RssCa method(*c.moving, *c.fixed);
+      const CcdResult r = method.query(q);
+      EXPECT_TRUE(r.collide) << "tunnelled: " << describe(q);
+      expect_correct_answer(*c.moving, *c.fixed, distance, q, r, 0.9, &tally);
+    }
+  }
+}
+
+TEST(RssCaMotion, NonManifoldSoup) {
+  const Mesh soup = non_manifold_soup(), sphere = small_sphere();
+  EXPECT_GE(soup.degenerate_triangle_count(), 3u);
+  const Tally moving_soup = run_and_check(soup, sphere, shoot_queries(40, 50));
+  log_tally("non-manifold soup moving", moving_soup);
+  EXPECT_GT(moving_soup.contacts, 5);
+  const Tally fixed_soup = run_and_check(sphere, soup, shoot_queries(41, 30));
+  log_tally("non-manifold soup fixed", fixed_soup);
+  EXPECT_GT(fixed_soup.contacts, 5);
+}
+
+TEST(RssCaResult, ReportsWorldPointsAndTheTrianglePair) {
+  // The fixed model far from the world origin and turned: points in its own frame, or a
+  // pair not realising the distance, fail expect_correct_answer's checks.
+  const Mesh moving = small_torus(), fixed = small_soup();
+  std::mt19937 rng(50);
+  std::vector<CcdQuery> queries;
+  for (int i = 0; i < 20; ++i) {
+    const Pose frame{random_rotation(rng), Vec3(300, -200, 150) + random_vector(rng, 50.0)};
+    queries.push_back(make_query(motion_in_frame(random_shoot_motion(rng, 150.0, 15.0), frame), frame));
+  }
+  const Tally t = run_and_check(moving, fixed, queries);
+  EXPECT_GT(t.contacts, 10);
+}
+
+// ---------------------------------------------------------------- interface
+
+TEST(RssCaInterface, OptionsFromSettings) {
+  const RssCaOptions o = ccd::rssca_options({{"stage1", "off"},
+                                             {"stage2", "0"},
+                                             {"tracking", "false"},
+                                             {"aging", "off"},
+                                             {"exact_bound", "radius"},
+                                             {"contact_margin", "0.5"},
+                                             {"leaf_size", "4"},
+                                             {"upper_start", "0.25"}});
+  EXPECT_FALSE(o.sphere_stage);
+  EXPECT_FALSE(o.upper_stage);
+  EXPECT_FALSE(o.front_tracking);
+  EXPECT_FALSE(o.front_aging);
+  EXPECT_EQ(o.exact_bound, ccd::ExactStepBound::model_radius);
+  EXPECT_EQ(o.contact_margin, 0.5);
+  EXPECT_EQ(o.bvh.max_leaf_triangles, 4);
+  EXPECT_EQ(o.upper_start, 0.25);
+  EXPECT_EQ(ccd::rssca_options({{"exact_bound", "directional"}}).exact_bound, ccd::ExactStepBound::directional);
+  EXPECT_THROW(ccd::rssca_options({{"no_such_key", "1"}}), std::invalid_argument);
+  EXPECT_THROW(ccd::rssca_options({{"stage1", "maybe"}}), std::invalid_argument);
+  EXPECT_THROW(ccd::rssca_options({{"contact_margin", "1.5"}}), std::invalid_argument);
+  EXPECT_THROW(ccd::rssca_options({{"leaf_size", "2x"}}), std::invalid_argument);
+}
+
+TEST(RssCaInterface, RejectsABadThresholdAndReportsGivingUp) {
+  const Mesh torus = small_torus();
+  RssCa method(torus, torus);
+  CcdQuery q = shoot_queries(60, 1).front();
+  q.threshold = 0.0;
+  EXPECT_THROW(method.query(q), std::invalid_argument);
+  q.threshold = NAN;
+  EXPECT_THROW(method.query(q), std::invalid_argument);
+  // Too few iterations allowed: the query says it gave up instead of answering.
+  RssCaOptions few;
+  few.max_iterations = 2;
+  few.sphere_stage = false;
+  RssCa limited(torus, torus, few);
+  CcdQuery hit = shoot_queries(61, 1).front();
+  hit.moving.end_translation = hit.fixed.translation;  // straight at the fixed model
+  hit.moving.start.translation = hit.fixed.translation + Vec3(150, 0, 0);
+  const CcdResult r = limited.query(hit);
+  EXPECT_EQ(r.status, ccd::QueryStatus::iteration_limit);
+  EXPECT_LE(r.stats.total_iterations(), 2);
+  EXPECT_GT(limited.memory_bytes(), 0u);
+}
