@@ -4,11 +4,29 @@ MODELS_DIR ?= ../shared/models
 FRAMES_DIR ?= ../shared/bench/frames
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
+SHOOT_FRAMES ?= $(FRAMES_DIR)/shoot-1.json
+ALL_MODELS := torusknot.obj,armadillo.obj,bunny.ply,bunny-closed.obj,golf.obj,teapot.obj,dragon.ply,car.stl
+
+# QUICK=1: two models (one closed, one a polygon soup), 20 frames, into the build folder,
+# so the committed results/ stay as the last full run left them.
+ifeq ($(QUICK),1)
+  RESULTS_DIR ?= $(BUILD_DIR)/quick-results
+  MODELS ?= golf.obj,teapot.obj
+  BENCH_LIMIT := --limit=20
+  MIN_TIME ?= 0.1
+else
+  RESULTS_DIR ?= results
+  MODELS ?= $(ALL_MODELS)
+  BENCH_LIMIT :=
+  MIN_TIME ?= 1
+endif
+BENCH := $(BUILD_DIR)/bin/ccd-bench --models_dir=$(MODELS_DIR) --reference_dir=$(RESULTS_DIR)/reference \
+         --min_time=$(MIN_TIME) $(BENCH_LIMIT)
 
 # Debian packages the suite builds and runs with; `make deps` installs the missing ones.
-DEB_PACKAGES := cmake g++ make libeigen3-dev libassimp-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
+DEB_PACKAGES := cmake g++ make python3 libeigen3-dev libassimp-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libfcl-dev libqhull-dev
 
-.PHONY: deps build test reproduce bench clean
+.PHONY: deps build test reproduce shoot bench check-results clean
 
 deps:
 	@missing=""; \
@@ -28,14 +46,33 @@ $(BUILD_DIR)/CMakeCache.txt:
 build: $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
+# Unit tests, then the quick set through the same commands as the full run, checked.
 test: deps build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+	$(MAKE) --no-print-directory reproduce QUICK=1
+	$(PYTHON) experiments/check_results.py $(BUILD_DIR)/quick-results --frames 20
 
-# The first benchmark driver: RSS-CA on the shoot-1 frames of the torus knot and golf ball.
+# Every scenario from scratch: references, every method on every model, into RESULTS_DIR.
+reproduce: deps build
+	rm -rf $(RESULTS_DIR)/reference
+	mkdir -p $(RESULTS_DIR)
+	$(PYTHON) experiments/machine_info.py $(RESULTS_DIR)/machine.json --build-dir $(BUILD_DIR) \
+	  --command "make reproduce$(if $(QUICK), QUICK=$(QUICK))"
+	$(MAKE) --no-print-directory shoot
+
+shoot: build
+	$(BENCH) --scenario=shoot --frames=$(SHOOT_FRAMES) --models=$(MODELS) \
+	  --out=$(RESULTS_DIR)/shoot.csv --models_out=$(RESULTS_DIR)/models.csv \
+	  --benchmark_out=$(RESULTS_DIR)/shoot-benchmark.json --benchmark_out_format=json
+
+# The shoot-1 driver of the RSS-CA and baselines issues: every method on the torus knot
+# and the golf ball, with RSS-CA's goals against what it measured.
 bench: build
-	$(BUILD_DIR)/bin/bench-shoot --models_dir=$(MODELS_DIR) --frames=$(FRAMES_DIR)/shoot-1.json
+	$(BUILD_DIR)/bin/ccd-bench --models_dir=$(MODELS_DIR) --frames=$(SHOOT_FRAMES) \
+	  --models=torusknot.obj,golf.obj --reference_dir=$(BUILD_DIR)/bench-reference --goals
 
-reproduce: deps build bench
+check-results:
+	$(PYTHON) experiments/check_results.py $(RESULTS_DIR)
 
 clean:
 	rm -rf $(BUILD_DIR)

@@ -3,6 +3,8 @@
 #include <stdexcept>
 
 #include "ccd/rssca.h"
+#include "fast/fast_ca.h"
+#include "fcl_ca.h"
 
 namespace experiments {
 
@@ -11,6 +13,20 @@ const std::vector<MethodEntry>& method_registry() {
       {"rssca", "RSS-CA: three-stage conservative advancement over RSS hierarchies (this suite's method)",
        [](const ccd::Mesh& moving, const ccd::Mesh& fixed, const ccd::MethodSettings& settings) {
          return std::make_unique<ccd::RssCa>(moving, fixed, ccd::rssca_options(settings));
+       }},
+      {"fcl", "FCL 0.7 fcl::continuousCollide, conservative advancement: what a user of FCL gets (baselines/fcl)",
+       [](const ccd::Mesh& moving, const ccd::Mesh& fixed, const ccd::MethodSettings& settings) {
+         return std::make_unique<baselines::FclCa>(
+             moving, fixed, baselines::fcl_ca_options(baselines::FclMode::continuous_collide, settings));
+       }},
+      {"fcl-oriented", "FCL 0.7 oriented mesh conservative advancement, FCL's best (baselines/fcl)",
+       [](const ccd::Mesh& moving, const ccd::Mesh& fixed, const ccd::MethodSettings& settings) {
+         return std::make_unique<baselines::FclCa>(moving, fixed,
+                                                   baselines::fcl_ca_options(baselines::FclMode::oriented, settings));
+       }},
+      {"fast", "FAST-like: CA over convex hull trees of a convex surface decomposition, closed 2-manifolds only (baselines/fast)",
+       [](const ccd::Mesh& moving, const ccd::Mesh& fixed, const ccd::MethodSettings& settings) {
+         return std::make_unique<fast::FastCa>(moving, fixed, fast::fast_options(settings));  // NotApplicable: edge counts
        }},
   };
   return registry;

@@ -130,12 +130,11 @@ ccd::CcdResult FclCa::query(const ccd::CcdQuery& query) {
   r.stats.iterations[0] = r.stats.iterations[1] = 0;
   r.stats.iterations[2] = -1;
   r.stats.bv_tests = r.stats.tri_tests = -1;
-  last_features_seconds_ = 0.0;
   if (!answer.collide || !options_.features) return r;
 
   const auto start = std::chrono::steady_clock::now();
   const fcl::DistanceResultd d = engine_->distance(answer.moving_at_toc, answer.fixed_at_toc);
-  last_features_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.stats.feature_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.distance = d.min_distance;
   r.tri_moving = static_cast<std::int32_t>(d.b1);
   r.tri_fixed = static_cast<std::int32_t>(d.b2);

@@ -37,19 +37,16 @@ class FclCa final : public ccd::CcdMethod {
 
   // FCL does not count its iterations, BV tests or triangle tests: the stats are -1.
   // The time of query() includes the contact-feature distance call (when features are on);
-  // last_features_seconds() is that call's share, for a driver that compares FCL alone.
+  // stats.feature_seconds is that call's share, so drivers can time FCL's CCD alone.
   ccd::CcdResult query(const ccd::CcdQuery& query) override;
   // FCL's BVHModel of the moving model (fcl_model_bytes); FCL keeps no state between queries.
   std::size_t memory_bytes() const override;
-
-  double last_features_seconds() const { return last_features_seconds_; }
 
   class Engine;  // one per BV type, in fcl_ca.cpp
 
  private:
   std::unique_ptr<Engine> engine_;
   FclCaOptions options_;
-  double last_features_seconds_ = 0.0;
 };
 
 }  // namespace baselines

@@ -34,10 +34,14 @@ FclDistanceOracle::FclDistanceOracle(const ccd::Mesh& moving, const ccd::Mesh& f
 
 FclDistanceOracle::~FclDistanceOracle() = default;
 
-double FclDistanceOracle::distance(const ccd::Pose& moving, const ccd::Pose& fixed) const {
-  fcl::DistanceRequestd request;
+double FclDistanceOracle::distance(const ccd::Pose& moving, const ccd::Pose& fixed, ccd::Vec3* point_moving,
+                                   ccd::Vec3* point_fixed) const {
+  fcl::DistanceRequestd request(point_moving != nullptr || point_fixed != nullptr);
   fcl::DistanceResultd result;
   fcl::distance(models_->moving.get(), to_fcl(moving), models_->fixed.get(), to_fcl(fixed), request, result);
+  // FCL 0.7 gives the nearest points of two meshes in world coordinates.
+  if (point_moving != nullptr) *point_moving = result.nearest_points[0];
+  if (point_fixed != nullptr) *point_fixed = result.nearest_points[1];
   return std::max(0.0, result.min_distance);
 }
 

@@ -16,8 +16,10 @@ class FclDistanceOracle {
   FclDistanceOracle(const ccd::Mesh& moving, const ccd::Mesh& fixed);
   ~FclDistanceOracle();
 
-  // Distance of the models at the poses (0 when they touch).
-  double distance(const ccd::Pose& moving, const ccd::Pose& fixed) const;
+  // Distance of the models at the poses (0 when they touch); the closest points in world
+  // coordinates when asked for.
+  double distance(const ccd::Pose& moving, const ccd::Pose& fixed, ccd::Vec3* point_moving = nullptr,
+                  ccd::Vec3* point_fixed = nullptr) const;
   // FCL's collision test: do the models touch or overlap?
   bool touching(const ccd::Pose& moving, const ccd::Pose& fixed) const;
 

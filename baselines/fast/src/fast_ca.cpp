@@ -1,0 +1,213 @@
+#include "fast/fast_ca.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "ccd/triangle_distance.h"
+
+namespace fast {
+namespace {
+
+using ccd::Vec3;
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+bool parse_switch(const std::string& key, const std::string& value) {
+  if (value == "on" || value == "1" || value == "true") return true;
+  if (value == "off" || value == "0" || value == "false") return false;
+  throw std::invalid_argument("fast setting " + key + "=" + value + ": expected on or off");
+}
+
+double parse_number(const std::string& key, const std::string& value, double lo, double hi) {
+  std::size_t used = 0;
+  double x = 0.0;
+  try {
+    x = std::stod(value, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != value.size() || !(x >= lo && x <= hi))
+    throw std::invalid_argument("fast setting " + key + "=" + value + ": expected a number in [" +
+                                std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return x;
+}
+
+ccd::Triangle slot_triangle(const HullTree& tree, std::int32_t slot) {
+  const auto& t = tree.slot_triangle(slot);
+  return {{tree.vertex(t[0]), tree.vertex(t[1]), tree.vertex(t[2])}};
+}
+
+}  // namespace
+
+FastCaOptions fast_options(const ccd::MethodSettings& settings) {
+  FastCaOptions o;
+  for (const auto& [key, value] : settings) {
+    if (key == "contact_margin") o.contact_margin = parse_number(key, value, 0.0, 0.999);
+    else if (key == "max_iterations") o.max_iterations = static_cast<int>(parse_number(key, value, 1.0, 1e9));
+    else if (key == "tracking") o.front_tracking = parse_switch(key, value);
+    else if (key == "cache") o.cache_dir = value;
+    else throw std::invalid_argument("unknown fast setting '" + key + "'");
+  }
+  return o;
+}
+
+FastCa::FastCa(const ccd::Mesh& moving, const ccd::Mesh& fixed, const FastCaOptions& options)
+    : moving_(preprocess(moving, options.cache_dir)),
+      fixed_(&moving == &fixed ? moving_ : preprocess(fixed, options.cache_dir)),
+      options_(options) {}
+
+FastCa::Evaluated FastCa::evaluate(const FrontPair& pair, const ccd::Pose& a_to_b, const Vec3& guess,
+                                   ccd::QueryStats& stats) const {
+  const HullNode& na = moving_.tree->node(pair.a);
+  const HullNode& nb = fixed_.tree->node(pair.b);
+  Evaluated e{pair, 0.0, Vec3::Zero(), 0.0};
+  const GjkResult g = gjk_distance({moving_.tree->hull_vertices(na), na.vertex_count}, a_to_b.rotation,
+                                   a_to_b.translation, {fixed_.tree->hull_vertices(nb), nb.vertex_count},
+                                   e.pair.simplex, guess, 0.01 * threshold_);
+  ++stats.bv_tests;
+  e.lower_bound = g.lower_bound;
+  e.normal = g.normal;
+  // The hulls are lower_bound apart along n and each point of A closes in along n at most
+  // at eq. 3.4's rate, so the pair keeps the clearance for (lower_bound - clearance) / rate.
+  const double rate = ccd::motion_bound_directional(velocity_, g.normal, na.radius_bound);
+  e.step = rate > 0.0 ? (g.lower_bound - clearance_) / rate : kInfinity;
+  return e;
+}
+
+FastCa::Contact FastCa::patch_distance(const HullNode& a, const HullNode& b, const ccd::Pose& a_to_b,
+                                       ccd::QueryStats& stats) const {
+  Contact best;
+  for (std::int32_t sa = a.first_slot; sa < a.first_slot + a.slot_count; ++sa) {
+    ccd::Triangle ta = slot_triangle(*moving_.tree, sa);
+    for (Vec3& v : ta.v) v = a_to_b.apply(v);
+    for (std::int32_t sb = b.first_slot; sb < b.first_slot + b.slot_count; ++sb) {
+      const ccd::ClosestPoints c = ccd::triangle_distance(ta, slot_triangle(*fixed_.tree, sb));
+      ++stats.tri_tests;
+      if (c.distance < best.distance) {
+        best.distance = c.distance;
+        best.slot_a = sa;
+        best.slot_b = sb;
+        best.point_a = c.point_a;
+        best.point_b = c.point_b;
+      }
+    }
+  }
+  return best;
+}
+
+double FastCa::advance(const ccd::Pose& a_to_b, double remaining, Contact& contact, ccd::QueryStats& stats) {
+  const HullTree& ta = *moving_.tree;
+  const HullTree& tb = *fixed_.tree;
+  double step = remaining;
+  bool touching = false;
+  contact.distance = kInfinity;
+  next_front_.clear();
+  std::size_t critical = 0;
+  if (critical_ < front_.size()) std::swap(front_[0], front_[critical_]);  // a tight step early
+
+  // A first direction from A to B, used only by the root pair's first GJK call.
+  const Vec3 guess = a_to_b.translation.isZero() ? Vec3::UnitX() : Vec3(-a_to_b.translation);
+  for (const FrontPair& start : front_) {
+    stack_.push_back(evaluate(start, a_to_b, guess, stats));
+    while (!stack_.empty()) {
+      const Evaluated e = stack_.back();
+      stack_.pop_back();
+      const HullNode& na = ta.node(e.pair.a);
+      const HullNode& nb = tb.node(e.pair.b);
+      // Prune a pair that stays clear for longer than the step so far (Zhang et al.'s
+      // culling of BVTT nodes by their time of contact bound), or once a contact is known,
+      // a pair farther than it. A pair within the threshold is always looked into.
+      if (touching ? e.lower_bound >= contact.distance : e.lower_bound > threshold_ && e.step >= step) {
+        next_front_.push_back(e.pair);
+        continue;
+      }
+      if (na.is_leaf() && nb.is_leaf()) {
+        double pair_step = e.step;
+        if (e.lower_bound <= threshold_) {
+          // Hulls may touch where the surfaces do not: only the patches' own triangles
+          // decide a contact. Their distance bounds the step with eq. 3.5.
+          const Contact c = patch_distance(na, nb, a_to_b, stats);
+          if (c.distance <= threshold_) {
+            touching = true;
+            if (c.distance < contact.distance) contact = c;
+          }
+          const double rate = ccd::motion_bound_undirected(velocity_, na.radius_bound);
+          pair_step = std::max(pair_step, rate > 0.0 ? (c.distance - clearance_) / rate : kInfinity);
+        }
+        if (!touching && pair_step < step) {
+          step = pair_step;
+          critical = next_front_.size();
+        }
+        next_front_.push_back(e.pair);
+        continue;
+      }
+      // Descend into the larger node (by bounding-box size) unless it is a leaf.
+      const bool split_a = nb.is_leaf() || (!na.is_leaf() && na.size >= nb.size);
+      Evaluated children[2];
+      for (int k = 0; k < 2; ++k) {
+        const FrontPair child{split_a ? na.first_child + k : e.pair.a, split_a ? e.pair.b : nb.first_child + k, {}};
+        children[k] = evaluate(child, a_to_b, e.normal, stats);
+      }
+      // The child likelier to set the step is popped first.
+      if (children[0].step < children[1].step) std::swap(children[0], children[1]);
+      stack_.push_back(children[0]);
+      stack_.push_back(children[1]);
+    }
+  }
+  critical_ = critical;
+  front_.swap(next_front_);
+  return touching ? 0.0 : step;
+}
+
+ccd::CcdResult FastCa::query(const ccd::CcdQuery& query) {
+  if (!(query.threshold > 0.0) || !std::isfinite(query.threshold))
+    throw std::invalid_argument("fast: the distance threshold must be positive and finite");
+  ccd::CcdResult result;
+  const ccd::LinearMotion motion = query.moving.relative_to(query.fixed);
+  velocity_ = {motion.linear_velocity(), motion.angular_velocity()};
+  threshold_ = query.threshold;
+  clearance_ = options_.contact_margin * query.threshold;
+  const FrontPair root{0, 0, {}};
+  front_.assign(1, root);
+  critical_ = 0;
+  double t = 0.0;
+  bool at_end = false;
+  for (;;) {
+    if (result.stats.total_iterations() >= options_.max_iterations) {
+      result.status = ccd::QueryStatus::iteration_limit;
+      return result;
+    }
+    Contact contact;
+    const double step = advance(motion.at(t), 1.0 - t, contact, result.stats);
+    ++result.stats.iterations[2];
+    if (contact.distance <= threshold_) {
+      result.collide = true;
+      result.toc = t;
+      result.distance = contact.distance;
+      result.tri_moving = moving_.tree->slot_triangle_id(contact.slot_a);
+      result.tri_fixed = fixed_.tree->slot_triangle_id(contact.slot_b);
+      result.point_moving = query.fixed.apply(contact.point_a);
+      result.point_fixed = query.fixed.apply(contact.point_b);
+      return result;
+    }
+    if (at_end) return result;  // no contact in [0, 1]
+    if (!options_.front_tracking) front_.assign(1, root);
+    // Every pair keeps the clearance up to t + step; t = 1 is checked like any other time.
+    if (t + step >= 1.0) {
+      t = 1.0;
+      at_end = true;
+    } else {
+      t += step;
+    }
+  }
+}
+
+std::size_t FastCa::memory_bytes() const {
+  const std::size_t state = (front_.capacity() + next_front_.capacity()) * sizeof(FrontPair) +
+                            stack_.capacity() * sizeof(Evaluated);
+  return moving_.tree->memory_bytes() + state;
+}
+
+}  // namespace fast

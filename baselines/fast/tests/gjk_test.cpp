@@ -1,0 +1,134 @@
+// GJK against brute force: the distance of two hulls from the exhaustive distance of
+// their boundary triangles (zero when one holds a vertex of the other).
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include "ccd/motion.h"
+#include "ccd/triangle_distance.h"
+#include "fast/convex_hull.h"
+#include "fast/gjk_distance.h"
+
+namespace {
+
+using ccd::Vec3;
+
+struct Cloud {
+  std::vector<Vec3> points;
+  fast::ConvexHull hull;
+  std::vector<Vec3> vertices;  // the hull's vertices, what GJK gets
+};
+
+Cloud random_cloud(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_int_distribution<int> n(4, 40);
+  Cloud c;
+  const Vec3 scale(0.2 + std::abs(u(rng)), 0.2 + std::abs(u(rng)), 0.2 + std::abs(u(rng)));
+  for (int i = n(rng); i > 0; --i) c.points.push_back(Vec3(u(rng), u(rng), u(rng)).cwiseProduct(scale));
+  c.hull = fast::convex_hull(c.points);
+  for (std::int32_t v : c.hull.vertices) c.vertices.push_back(c.points[v]);
+  return c;
+}
+
+bool inside(const Cloud& c, const Vec3& x) {
+  Vec3 centre = Vec3::Zero();
+  for (const Vec3& v : c.vertices) centre += v;
+  centre /= static_cast<double>(c.vertices.size());
+  for (const auto& f : c.hull.facets) {
+    const Vec3 &a = c.points[f[0]], n = (c.points[f[1]] - a).cross(c.points[f[2]] - a);
+    if (n.dot(x - a) * n.dot(centre - a) < 0.0) return false;
+  }
+  return true;
+}
+
+double brute_distance(const Cloud& a, const ccd::Pose& pose, const Cloud& b) {
+  std::vector<Vec3> moved;
+  for (const Vec3& p : a.points) moved.push_back(pose.apply(p));
+  for (const Vec3& v : a.vertices)
+    if (inside(b, pose.apply(v))) return 0.0;
+  const ccd::Pose back = pose.inverse();
+  for (const Vec3& v : b.vertices)
+    if (inside(a, back.apply(v))) return 0.0;
+  double best = INFINITY;
+  for (const auto& fa : a.hull.facets)
+    for (const auto& fb : b.hull.facets) {
+      const ccd::Triangle ta{{moved[fa[0]], moved[fa[1]], moved[fa[2]]}};
+      const ccd::Triangle tb{{b.points[fb[0]], b.points[fb[1]], b.points[fb[2]]}};
+      best = std::min(best, ccd::triangle_distance(ta, tb).distance);
+    }
+  return best;
+}
+
+ccd::Pose random_pose(std::mt19937& rng, double offset) {
+  std::normal_distribution<double> g;
+  ccd::Pose p;
+  p.rotation = ccd::Quat(g(rng), g(rng), g(rng), g(rng)).normalized().toRotationMatrix();
+  p.translation = Vec3(g(rng), g(rng), g(rng)).normalized() * offset;
+  return p;
+}
+
+// Checks one answer: a lower bound within the tolerance, and the half-spaces along n.
+void expect_valid(const fast::GjkResult& r, const Cloud& a, const ccd::Pose& pose, const Cloud& b, double tol) {
+  const double exact = brute_distance(a, pose, b);
+  EXPECT_LE(r.lower_bound, exact + 1e-9);
+  EXPECT_GE(r.lower_bound, exact - tol - 2e-3 * exact);
+  EXPECT_NEAR(r.normal.norm(), 1.0, 1e-9);
+  double max_a = -INFINITY, min_b = INFINITY;
+  for (const Vec3& v : a.vertices) max_a = std::max(max_a, pose.apply(v).dot(r.normal));
+  for (const Vec3& v : b.vertices) min_b = std::min(min_b, v.dot(r.normal));
+  if (r.lower_bound > 0.0) {  // no half-spaces for overlap
+    EXPECT_GE(min_b - max_a, r.lower_bound - 1e-9);
+  }
+}
+
+TEST(Gjk, MatchesBruteForceAndWarmStartsFromTheLastSimplex) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> offset(0.0, 4.0);
+  const double tol = 1e-6;
+  long cold_iterations = 0, warm_iterations = 0;
+  int separated = 0, overlapping = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Cloud a = random_cloud(rng), b = random_cloud(rng);
+    ASSERT_TRUE(a.hull.full_dimensional && b.hull.full_dimensional);
+    ccd::Pose pose = random_pose(rng, offset(rng));
+    const fast::ConvexVertices va{a.vertices.data(), static_cast<std::int32_t>(a.vertices.size())};
+    const fast::ConvexVertices vb{b.vertices.data(), static_cast<std::int32_t>(b.vertices.size())};
+    fast::GjkSimplex simplex;
+    const fast::GjkResult cold = fast::gjk_distance(va, pose.rotation, pose.translation, vb, simplex, Vec3::UnitX(), tol);
+    expect_valid(cold, a, pose, b, tol);
+    (cold.lower_bound > 0.0 ? separated : overlapping)++;
+    // A small motion, as between two CA iterations: the warm start from the simplex.
+    const ccd::Pose nudge = random_pose(rng, 0.01);
+    pose.rotation = Eigen::AngleAxisd(0.01, nudge.rotation.col(0)).toRotationMatrix() * pose.rotation;
+    pose.translation += nudge.translation;
+    fast::GjkSimplex fresh;
+    cold_iterations += fast::gjk_distance(va, pose.rotation, pose.translation, vb, fresh, Vec3::UnitX(), tol).iterations;
+    const fast::GjkResult warm = fast::gjk_distance(va, pose.rotation, pose.translation, vb, simplex, Vec3::UnitX(), tol);
+    expect_valid(warm, a, pose, b, tol);
+    warm_iterations += warm.iterations;
+  }
+  EXPECT_GT(separated, 50);
+  EXPECT_GT(overlapping, 10);
+  EXPECT_LT(warm_iterations, cold_iterations);
+}
+
+TEST(Gjk, FlatAndTinySetsKeepEveryDistinctPoint) {
+  const std::vector<Vec3> square{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 0}, {1, 0, 0}};
+  const fast::ConvexHull flat = fast::convex_hull(square);
+  EXPECT_FALSE(flat.full_dimensional);
+  EXPECT_EQ(flat.vertices.size(), 5u);
+  const std::vector<Vec3> segment{{0, 0, 0}, {1, 2, 3}};
+  EXPECT_EQ(fast::convex_hull(segment).vertices.size(), 2u);
+  // GJK on the flat square against a point above its middle.
+  const Vec3 apex(0.5, 0.5, 2.0);
+  std::vector<Vec3> sq;
+  for (std::int32_t i : flat.vertices) sq.push_back(square[i]);
+  fast::GjkSimplex s;
+  const fast::GjkResult r = fast::gjk_distance({sq.data(), static_cast<std::int32_t>(sq.size())}, ccd::Mat3::Identity(),
+                                               Vec3::Zero(), {&apex, 1}, s, Vec3::UnitX(), 1e-9);
+  EXPECT_NEAR(r.lower_bound, 2.0, 1e-6);
+  EXPECT_NEAR(r.normal.z(), 1.0, 1e-6);
+}
+
+}  // namespace
