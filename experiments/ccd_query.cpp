@@ -12,6 +12,7 @@
 #include "ccd/mesh.h"
 #include "frames.h"
 #include "method_registry.h"
+#include "output_file.h"
 
 namespace {
 
@@ -174,17 +175,7 @@ int main(int argc, char** argv) {
                 << static_cast<double>(method->memory_bytes()) / moving.triangle_count() << " per triangle)\n";
     }
 
-    if (o.csv == "-") {
-      std::cout << csv.str();
-    } else {
-      const std::string partial = o.csv + ".partial";
-      {
-        std::ofstream out(partial);
-        out << csv.str();
-        if (!out) throw ccd::InputError(o.csv + ": cannot write");
-      }
-      if (std::rename(partial.c_str(), o.csv.c_str()) != 0) throw ccd::InputError(o.csv + ": cannot write");
-    }
+    experiments::write_whole_file(o.csv, csv.str());
   } catch (const ccd::InputError& e) {
     std::cerr << "ccd-query: " << e.what() << "\n";
     return 2;

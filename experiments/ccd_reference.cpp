@@ -12,6 +12,7 @@
 
 #include "ccd/mesh.h"
 #include "frames.h"
+#include "output_file.h"
 #include "reference.h"
 
 namespace {
@@ -84,27 +85,18 @@ int main(int argc, char** argv) {
 
     experiments::ReferenceOracle oracle(moving, fixed);
     const std::size_t count = limit > 0 ? std::min<std::size_t>(frames.frames.size(), limit) : frames.frames.size();
-    std::ostringstream csv;
-    csv << std::setprecision(17) << "frame,t_thr,t_touch,uncertain_intervals,distance_calls,seconds\n";
+    std::vector<experiments::ReferenceAnswer> answers;
     const auto start = std::chrono::steady_clock::now();
     for (std::size_t k = 0; k < count; ++k) {
       const ccd::CcdQuery query{frames.frames[k].moving, frames.frames[k].fixed, threshold};
-      const experiments::ReferenceAnswer r = oracle.answer(query, resolution);
-      csv << k << ',' << r.t_thr << ',' << r.t_touch << ',' << r.uncertain_intervals << ',' << r.distance_calls << ','
-          << r.seconds << '\n';
+      answers.push_back(oracle.answer(query, resolution));
       if (!quiet)
         std::cerr << "\rccd-reference: " << moving.name << " frame " << (k + 1) << "/" << count << ", " << std::fixed
                   << std::setprecision(1) << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
                   << " s" << std::setprecision(17) << std::defaultfloat << std::flush;
     }
     if (!quiet) std::cerr << "\n";
-    const std::string partial = csv_path + ".partial";
-    {
-      std::ofstream out(partial);
-      out << csv.str();
-      if (!out) throw ccd::InputError(csv_path + ": cannot write");
-    }
-    if (std::rename(partial.c_str(), csv_path.c_str()) != 0) throw ccd::InputError(csv_path + ": cannot write");
+    experiments::write_whole_file(csv_path, experiments::references_csv(answers));
   } catch (const std::exception& e) {
     std::cerr << "ccd-reference: " << e.what() << "\n";
     return 2;

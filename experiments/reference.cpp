@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
 #include <cmath>
 #include <functional>
 #include <vector>
 
+#include "ccd/mesh.h"
 #include "fcl_distance_oracle.h"
 
 namespace experiments {
@@ -18,8 +22,9 @@ ReferenceOracle::ReferenceOracle(const ccd::Mesh& moving, const ccd::Mesh& fixed
 
 ReferenceOracle::~ReferenceOracle() = default;
 
-double ReferenceOracle::distance_at(const ccd::CcdQuery& query, double t) {
-  return fcl_->distance(query.moving.at(t), query.fixed);
+double ReferenceOracle::distance_at(const ccd::CcdQuery& query, double t, ccd::Vec3* point_moving,
+                                    ccd::Vec3* point_fixed) {
+  return fcl_->distance(query.moving.at(t), query.fixed, point_moving, point_fixed);
 }
 
 namespace {
@@ -103,6 +108,38 @@ ReferenceAnswer ReferenceOracle::answer(const ccd::CcdQuery& query, double resol
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
+}
+
+std::string references_csv(const std::vector<ReferenceAnswer>& answers) {
+  std::ostringstream csv;
+  csv << std::setprecision(17) << "frame,t_thr,t_touch,uncertain_intervals,distance_calls,seconds\n";
+  for (std::size_t k = 0; k < answers.size(); ++k) {
+    const ReferenceAnswer& r = answers[k];
+    csv << k << ',' << r.t_thr << ',' << r.t_touch << ',' << r.uncertain_intervals << ',' << r.distance_calls << ','
+        << r.seconds << '\n';
+  }
+  return csv.str();
+}
+
+std::vector<ReferenceAnswer> read_references(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ccd::InputError(path + ": cannot open reference file");
+  std::string line;
+  if (!std::getline(in, line) || line != "frame,t_thr,t_touch,uncertain_intervals,distance_calls,seconds")
+    throw ccd::InputError(path + ": not a reference file (unexpected header)");
+  std::vector<ReferenceAnswer> answers;
+  for (std::size_t row = 1; std::getline(in, line); ++row) {
+    std::istringstream fields(line);
+    ReferenceAnswer r;
+    long frame = -1;
+    char c1, c2, c3, c4, c5;
+    if (!(fields >> frame >> c1 >> r.t_thr >> c2 >> r.t_touch >> c3 >> r.uncertain_intervals >> c4 >>
+          r.distance_calls >> c5 >> r.seconds) ||
+        frame != static_cast<long>(answers.size()))
+      throw ccd::InputError(path + ": row " + std::to_string(row) + " is malformed");
+    answers.push_back(r);
+  }
+  return answers;
 }
 
 Verdict classify(const ReferenceAnswer& reference, const ccd::CcdResult& result, double distance_at_toc,

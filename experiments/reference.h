@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "ccd/mesh.h"
 #include "ccd/method.h"
@@ -39,13 +40,20 @@ class ReferenceOracle {
   ReferenceAnswer answer(const ccd::CcdQuery& query, double resolution = 1e-9);
 
   // FCL's distance of the models with the moving one at time t of the query's motion
-  // (0 when they touch).
-  double distance_at(const ccd::CcdQuery& query, double t);
+  // (0 when they touch), and the closest points in world coordinates when asked for.
+  double distance_at(const ccd::CcdQuery& query, double t, ccd::Vec3* point_moving = nullptr,
+                     ccd::Vec3* point_fixed = nullptr);
 
  private:
   std::unique_ptr<baselines::FclDistanceOracle> fcl_;
   double moving_radius_;  // max |x| of the moving model's vertices from its origin
 };
+
+// The CSV that ccd-reference writes and the drivers read: one row per frame, in order
+// (frame, t_thr, t_touch, uncertain_intervals, distance_calls, seconds).
+std::string references_csv(const std::vector<ReferenceAnswer>& answers);
+// Throws ccd::InputError naming the file for a missing or malformed one.
+std::vector<ReferenceAnswer> read_references(const std::string& path);
 
 // The verdicts of scenario.md for one method's answer. `distance_at_toc` is the reference
 // distance at the reported time (ignored without contact).

@@ -1,0 +1,384 @@
+// ccd-bench: the Google Benchmark driver of every scenario. One benchmark per (scenario,
+// model, method) cell; one benchmark iteration runs all of the cell's frames once, in
+// order, and each frame keeps the median of its times over the iterations. Every answer
+// is classed against the reference (reference.h), computed and stored on first use.
+// Usage and flags: README.md ("The benchmark driver"), or ccd-bench --help.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "ccd/mesh.h"
+#include "frames.h"
+#include "method_registry.h"
+#include "output_file.h"
+#include "reference.h"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: ccd-bench [--scenario=NAME] [--frames=PATH] [--models_dir=DIR] [--models=a.obj,...]
+                 [--methods=rssca,...] [--reference_dir=DIR] [--out=FILE.csv] [--models_out=FILE.csv]
+                 [--limit=N] [--min_time=S] [--goals] [Google Benchmark flags]
+  --scenario=NAME     the scenario's name in the rows (default shoot)
+  --frames=PATH       frames file; '{model}' in it stands for the model's name without extension
+                      (default ../shared/bench/frames/shoot-1.json)
+  --models_dir=DIR    where the models are (default ../shared/models)
+  --models=LIST       model files in DIR (default torusknot.obj,golf.obj)
+  --methods=LIST      methods (default: every method of the registry)
+  --reference_dir=DIR reference answers, DIR/<frames name>/<model name>.csv, computed when missing
+                      (default results/reference)
+  --out=FILE          per-frame rows (default: none)
+  --models_out=FILE   one row per model and method: build time, memory (default: none)
+  --limit=N           only the first N frames
+  --min_time=S        least time each cell's frames are repeated for (default 1)
+  --goals             print RSS-CA's speed and memory goals against what was measured
+)";
+
+struct Flags {
+  std::string scenario = "shoot";
+  std::string frames = "../shared/bench/frames/shoot-1.json";
+  std::string models_dir = "../shared/models";
+  std::vector<std::string> models = {"torusknot.obj", "golf.obj"};
+  std::vector<std::string> methods;
+  std::string reference_dir = "results/reference";
+  std::string out, models_out;
+  long limit = -1;
+  double min_time = 1.0;
+  bool goals = false;
+};
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+[[noreturn]] void usage_error(const std::string& message) {
+  std::cerr << "ccd-bench: " << message << "\n" << kUsage;
+  std::exit(2);
+}
+
+// Takes the driver's own flags out of argv, leaving Google Benchmark's.
+Flags take_flags(int* argc, char** argv) {
+  Flags f;
+  int kept = 1;
+  for (int i = 1; i < *argc; ++i) {
+    const std::string a = argv[i];
+    const auto eq = a.find('=');
+    const std::string name = a.substr(0, eq), value = eq == std::string::npos ? "" : a.substr(eq + 1);
+    auto number = [&]() {
+      try {
+        std::size_t used = 0;
+        const double x = std::stod(value, &used);
+        if (used == value.size() && x > 0) return x;
+      } catch (const std::exception&) {
+      }
+      usage_error(name + " expects a positive number, got '" + value + "'");
+    };
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      std::exit(0);
+    } else if (name == "--scenario") f.scenario = value;
+    else if (name == "--frames") f.frames = value;
+    else if (name == "--models_dir") f.models_dir = value;
+    else if (name == "--models") f.models = split_list(value);
+    else if (name == "--methods") f.methods = split_list(value);
+    else if (name == "--reference_dir") f.reference_dir = value;
+    else if (name == "--out") f.out = value;
+    else if (name == "--models_out") f.models_out = value;
+    else if (name == "--limit") f.limit = static_cast<long>(number());
+    else if (name == "--min_time") f.min_time = number();
+    else if (a == "--goals") f.goals = true;
+    else argv[kept++] = argv[i];
+  }
+  *argc = kept;
+  if (f.methods.empty())
+    for (const auto& m : experiments::method_registry()) f.methods.push_back(m.name);
+  return f;
+}
+
+std::string stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
+
+// One model with its frames and their reference answers.
+struct ModelCase {
+  ccd::Mesh mesh;
+  experiments::FramesFile frames;
+  std::vector<experiments::ReferenceAnswer> references;
+  std::unique_ptr<experiments::ReferenceOracle> oracle;
+};
+
+// What one (model, method) cell measured.
+struct Cell {
+  ModelCase* model = nullptr;
+  std::string method;
+  std::string status = "not run";  // ok, not_applicable, error
+  std::string note;                // why, when not ok
+  double build_ms = 0.0;
+  std::size_t memory = 0;
+  std::vector<ccd::CcdResult> results;
+  std::vector<std::vector<double>> times_us;  // per frame, one sample per iteration, sorted
+  std::vector<experiments::Verdict> verdicts;
+  std::vector<double> reference_distance;     // the reference's distance at each reported toc
+  std::size_t index = 0, count = 0;           // for the progress line
+
+  double median_us(std::size_t k) const { return times_us[k][times_us[k].size() / 2]; }
+  double average_ms() const {
+    double total = 0.0;
+    for (std::size_t k = 0; k < times_us.size(); ++k) total += median_us(k);
+    return times_us.empty() ? 0.0 : total / times_us.size() / 1000.0;
+  }
+  double worst_ms() const {
+    double worst = 0.0;
+    for (std::size_t k = 0; k < times_us.size(); ++k) worst = std::max(worst, median_us(k));
+    return worst / 1000.0;
+  }
+};
+
+std::chrono::steady_clock::time_point g_start;
+
+void run_cell(benchmark::State& state, Cell* cell) {
+  using Clock = std::chrono::steady_clock;
+  const ModelCase& model = *cell->model;
+  if (cell->status == "not run")  // Google Benchmark may call a cell more than once
+    std::cerr << "ccd-bench: cell " << cell->index + 1 << "/" << cell->count << " " << model.mesh.name << " / "
+              << cell->method << ", " << std::fixed << std::setprecision(0)
+              << std::chrono::duration<double>(Clock::now() - g_start).count() << " s so far\n"
+              << std::defaultfloat;
+  std::unique_ptr<ccd::CcdMethod> method;
+  const auto build_start = Clock::now();
+  try {
+    method = experiments::find_method(cell->method).make(model.mesh, model.mesh, {});
+  } catch (const ccd::NotApplicable& e) {
+    cell->status = "not_applicable";
+    cell->note = e.what();
+  } catch (const std::exception& e) {
+    cell->status = "error";
+    cell->note = e.what();
+  }
+  if (!method) {
+    state.SkipWithError((cell->status + ": " + cell->note).c_str());
+    for (auto _ : state) {
+    }
+    return;
+  }
+  cell->build_ms = std::chrono::duration<double, std::milli>(Clock::now() - build_start).count();
+  const auto& frames = model.frames.frames;
+  cell->results.assign(frames.size(), {});
+  cell->times_us.assign(frames.size(), {});
+  for (auto _ : state) {
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      const ccd::CcdQuery query{frames[k].moving, frames[k].fixed, model.frames.threshold};
+      const auto t0 = Clock::now();
+      ccd::CcdResult r = method->query(query);
+      const double us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+      cell->times_us[k].push_back(us - 1e6 * r.stats.feature_seconds);
+      benchmark::DoNotOptimize(r);
+      cell->results[k] = std::move(r);
+    }
+  }
+  cell->memory = method->memory_bytes();
+  cell->status = "ok";
+  for (auto& s : cell->times_us) std::sort(s.begin(), s.end());
+  std::size_t collide = 0;
+  for (const auto& r : cell->results) collide += r.collide ? 1 : 0;
+  state.counters["avg_ms"] = cell->average_ms();
+  state.counters["worst_ms"] = cell->worst_ms();
+  state.counters["collide"] = static_cast<double>(collide);
+  state.counters["memory_B"] = static_cast<double>(cell->memory);
+}
+
+const char* status_name(ccd::QueryStatus s) { return s == ccd::QueryStatus::ok ? "ok" : "iteration_limit"; }
+
+// Each answer against the reference, with the reference's own distance at the reported time.
+void classify_cell(Cell& cell) {
+  if (cell.status != "ok") return;
+  const ModelCase& model = *cell.model;
+  for (std::size_t k = 0; k < cell.results.size(); ++k) {
+    const ccd::CcdResult& r = cell.results[k];
+    const ccd::CcdQuery query{model.frames.frames[k].moving, model.frames.frames[k].fixed, model.frames.threshold};
+    const double d = r.collide ? model.oracle->distance_at(query, r.toc) : NAN;
+    cell.reference_distance.push_back(d);
+    cell.verdicts.push_back(experiments::classify(model.references[k], r, d, query.threshold));
+  }
+}
+
+// Per-frame rows, with each answer's verdict against the reference.
+std::string frame_rows(const std::string& scenario, const std::vector<Cell>& cells) {
+  std::ostringstream csv;
+  csv << std::setprecision(17)
+      << "scenario,model,method,frame,collide,toc,tri_moving,tri_fixed,distance,iterations,iterations_sphere,"
+         "iterations_upper,iterations_exact,bv_tests,tri_tests,time_us,time_us_min,repeats,status,verdict,"
+         "toc_error,reference_distance,t_thr,t_touch,note\n";
+  for (const Cell& cell : cells) {
+    const ModelCase& model = *cell.model;
+    const std::string head = scenario + "," + model.mesh.name + "," + cell.method + ",";
+    if (cell.status != "ok") {
+      std::string note = cell.note;
+      std::replace(note.begin(), note.end(), ',', ';');
+      csv << head << "-1,,,,,,,,,,,,,,0," << cell.status << "," << cell.status << ",,,,," << note << "\n";
+      continue;
+    }
+    for (std::size_t k = 0; k < cell.results.size(); ++k) {
+      const ccd::CcdResult& r = cell.results[k];
+      const experiments::ReferenceAnswer& ref = model.references[k];
+      const double ref_distance = cell.reference_distance[k];
+      const experiments::Verdict v = cell.verdicts[k];
+      const auto& s = r.stats;
+      const auto& t = cell.times_us[k];
+      csv << head << k << ',' << (r.collide ? 1 : 0) << ',' << r.toc << ',' << r.tri_moving << ',' << r.tri_fixed << ','
+          << r.distance << ',' << s.total_iterations() << ',' << s.iterations[0] << ',' << s.iterations[1] << ','
+          << s.iterations[2] << ',' << s.bv_tests << ',' << s.tri_tests << ',' << cell.median_us(k) << ',' << t.front()
+          << ',' << t.size() << ',' << status_name(r.status) << ',' << experiments::verdict_name(v) << ',';
+      if (r.collide && ref.t_thr >= 0.0) csv << r.toc - ref.t_thr;
+      csv << ',' << ref_distance << ',' << ref.t_thr << ',' << ref.t_touch << ",\n";
+    }
+  }
+  return csv.str();
+}
+
+std::string model_rows(const std::vector<Cell>& cells) {
+  std::ostringstream csv;
+  csv << std::setprecision(10) << "model,method,triangles,status,build_ms,memory_bytes,bytes_per_triangle,note\n";
+  for (const Cell& c : cells) {
+    std::string note = c.note;
+    std::replace(note.begin(), note.end(), ',', ';');
+    const std::size_t n = c.model->mesh.triangle_count();
+    csv << c.model->mesh.name << ',' << c.method << ',' << n << ',' << c.status << ',';
+    if (c.status == "ok") csv << c.build_ms << ',' << c.memory << ',' << static_cast<double>(c.memory) / n;
+    else csv << ",,";
+    csv << ',' << note << '\n';
+  }
+  return csv.str();
+}
+
+// The goals the RSS-CA issue sets for the shoot driver, against what ran.
+void print_goals(const std::vector<Cell>& cells) {
+  struct Goal {
+    const char* model;
+    double average_ms, worst_ms;  // <= 0: no goal
+  };
+  const Goal goals[] = {{"torusknot.obj", 0.8, 4.0}, {"golf.obj", 0.4, 0.0}};
+  std::printf("\nRSS-CA goals (issue: RSS-CA): average and worst ms a query, at most 120 bytes a triangle\n");
+  for (const Cell& c : cells) {
+    if (c.method != "rssca" || c.status != "ok") continue;
+    const double average_ms = c.average_ms(), worst_ms = c.worst_ms();
+    const double per_tri = static_cast<double>(c.memory) / c.model->mesh.triangle_count();
+    std::printf("  %-14s memory %6.1f B/tri (goal 120): %s\n", c.model->mesh.name.c_str(), per_tri,
+                per_tri <= 120 ? "met" : "MISSED");
+    for (const Goal& g : goals) {
+      if (c.model->mesh.name != g.model) continue;
+      std::printf("  %-14s average %.3f ms (goal %.1f): %s\n", g.model, average_ms, g.average_ms,
+                  average_ms <= g.average_ms ? "met" : "MISSED");
+      if (g.worst_ms > 0)
+        std::printf("  %-14s worst %.3f ms (goal %.1f): %s\n", g.model, worst_ms, g.worst_ms,
+                    worst_ms <= g.worst_ms ? "met" : "MISSED");
+    }
+  }
+}
+
+// Per model and method: collisions, average and worst ms, memory, and the verdicts that
+// are not 'correct', by kind.
+void print_summary(const std::vector<Cell>& cells) {
+  std::printf("\n%-16s %-13s %8s %9s %9s %12s  %s\n", "model", "method", "collide", "avg_ms", "worst_ms", "memory_B",
+              "verdicts not correct");
+  for (const Cell& c : cells) {
+    if (c.status != "ok") {
+      std::printf("%-16s %-13s %s: %s\n", c.model->mesh.name.c_str(), c.method.c_str(), c.status.c_str(), c.note.c_str());
+      continue;
+    }
+    std::size_t collide = 0;
+    for (const auto& r : c.results) collide += r.collide ? 1 : 0;
+    std::map<std::string, int> wrong;
+    for (experiments::Verdict v : c.verdicts)
+      if (v != experiments::Verdict::correct) ++wrong[experiments::verdict_name(v)];
+    std::string wrong_text;
+    for (const auto& [name, n] : wrong) wrong_text += name + " " + std::to_string(n) + "  ";
+    std::printf("%-16s %-13s %8zu %9.3f %9.3f %12zu  %s\n", c.model->mesh.name.c_str(), c.method.c_str(), collide,
+                c.average_ms(), c.worst_ms(), c.memory, wrong_text.empty() ? "none" : wrong_text.c_str());
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Flags flags = take_flags(&argc, argv);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+
+  std::vector<std::unique_ptr<ModelCase>> models;
+  try {
+    for (const std::string& m : flags.methods) experiments::find_method(m);
+    for (const std::string& name : flags.models) {
+      auto c = std::make_unique<ModelCase>();
+      c->mesh = ccd::load_mesh(flags.models_dir + "/" + name);
+      ccd::normalize_mesh(c->mesh);
+      std::string frames_path = flags.frames;
+      if (const auto at = frames_path.find("{model}"); at != std::string::npos)
+        frames_path.replace(at, 7, stem(name));
+      c->frames = experiments::load_frames(frames_path);
+      if (flags.limit > 0 && static_cast<std::size_t>(flags.limit) < c->frames.frames.size())
+        c->frames.frames.resize(static_cast<std::size_t>(flags.limit));
+      c->oracle = std::make_unique<experiments::ReferenceOracle>(c->mesh, c->mesh);
+      // The reference, computed once per frames file and model and stored.
+      const std::filesystem::path ref_path =
+          std::filesystem::path(flags.reference_dir) / stem(frames_path) / (stem(name) + ".csv");
+      if (std::filesystem::exists(ref_path)) c->references = experiments::read_references(ref_path.string());
+      if (c->references.size() < c->frames.frames.size()) {
+        std::cerr << "ccd-bench: computing the reference for " << name << " on " << frames_path << " ("
+                  << c->frames.frames.size() << " frames) into " << ref_path.string() << "\n";
+        c->references.clear();
+        for (std::size_t k = 0; k < c->frames.frames.size(); ++k) {
+          const ccd::CcdQuery q{c->frames.frames[k].moving, c->frames.frames[k].fixed, c->frames.threshold};
+          c->references.push_back(c->oracle->answer(q));
+        }
+        std::filesystem::create_directories(ref_path.parent_path());
+        experiments::write_whole_file(ref_path.string(), experiments::references_csv(c->references));
+      }
+      models.push_back(std::move(c));
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "ccd-bench: " << e.what() << "\n";
+    return 2;
+  }
+
+  std::vector<Cell> cells;
+  cells.reserve(models.size() * flags.methods.size());
+  for (const auto& model : models)
+    for (const std::string& method : flags.methods) {
+      Cell& cell = cells.emplace_back();
+      cell.model = model.get();
+      cell.method = method;
+      cell.index = cells.size() - 1;
+      cell.count = models.size() * flags.methods.size();
+      benchmark::RegisterBenchmark((flags.scenario + "/" + stem(model->mesh.name) + "/" + method).c_str(), run_cell,
+                                   &cell)
+          ->Unit(benchmark::kMillisecond)
+          ->MinTime(flags.min_time)
+          ->UseRealTime();
+    }
+  g_start = std::chrono::steady_clock::now();
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+
+  try {
+    for (Cell& c : cells) classify_cell(c);
+    if (!flags.out.empty()) experiments::write_whole_file(flags.out, frame_rows(flags.scenario, cells));
+    if (!flags.models_out.empty()) experiments::write_whole_file(flags.models_out, model_rows(cells));
+    print_summary(cells);
+  } catch (const std::exception& e) {
+    std::cerr << "ccd-bench: " << e.what() << "\n";
+    return 2;
+  }
+  if (flags.goals) print_goals(cells);
+  return 0;
+}

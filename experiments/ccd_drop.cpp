@@ -1,0 +1,80 @@
+// ccd-drop: simulates the drop scenario (drop_scenario.h) on one model and writes its
+// step queries as a frames file.
+//
+//   ccd-drop --model A.obj --out drop-A.json [--drops N] [--seed S] [--max_steps N] [--quiet]
+#include <iostream>
+
+#include "ccd/mesh.h"
+#include "drop_scenario.h"
+#include "output_file.h"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: ccd-drop --model A.obj --out FRAMES.json [--drops N] [--seed S] [--max_steps N] [--quiet]
+Drops a normalised copy of the model onto a fixed copy, N times (default 200), and writes
+every simulation step as a query frame (scenario.md's format, with drop and step). The
+contacts that steer the simulation come from the reference (FCL's distance with
+certified subdivision), so the recorded queries are the same for every method.
+Exit status: 0 done, 2 bad usage or input.
+)";
+
+bool g_quiet = false;
+
+void show_progress(int drop, int drops, long frames) {
+  if (!g_quiet) std::cerr << "\rccd-drop: drop " << drop << "/" << drops << ", " << frames << " steps" << std::flush;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string model, out;
+  experiments::DropSettings settings;
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::cerr << "ccd-drop: " << flag << " needs a value\n" << kUsage;
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    auto count = [&]() {
+      const std::string v = value();
+      try {
+        std::size_t used = 0;
+        const long n = std::stol(v, &used);
+        if (used == v.size() && n > 0) return static_cast<int>(n);
+      } catch (const std::exception&) {
+      }
+      std::cerr << "ccd-drop: " << flag << " expects a positive whole number, got '" << v << "'\n";
+      std::exit(2);
+    };
+    if (flag == "--help" || flag == "-h") {
+      std::cout << kUsage;
+      return 0;
+    } else if (flag == "--model") model = value();
+    else if (flag == "--out") out = value();
+    else if (flag == "--drops") settings.drops = count();
+    else if (flag == "--seed") settings.seed = static_cast<std::uint32_t>(count());
+    else if (flag == "--max_steps") settings.max_steps = count();
+    else if (flag == "--quiet") g_quiet = true;
+    else {
+      std::cerr << "ccd-drop: unknown flag '" << flag << "'\n" << kUsage;
+      return 2;
+    }
+  }
+  if (model.empty() || out.empty()) {
+    std::cerr << "ccd-drop: --model and --out are required\n" << kUsage;
+    return 2;
+  }
+  try {
+    ccd::Mesh mesh = ccd::load_mesh(model);
+    ccd::normalize_mesh(mesh);
+    experiments::write_whole_file(out, experiments::simulate_drops(mesh, settings, show_progress));
+    if (!g_quiet) std::cerr << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "ccd-drop: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
