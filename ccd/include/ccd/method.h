@@ -26,6 +26,9 @@ struct QueryStats {
   int iterations[3] = {0, 0, 0};  // per stage; a one-stage method uses iterations[2]
   std::int64_t bv_tests = 0;      // bounding-volume distance (or overlap) tests
   std::int64_t tri_tests = 0;     // triangle-triangle distance tests
+  // Seconds of the query spent only to report the contact features by a separate call
+  // (a method whose CCD does not return them); drivers time the CCD without it.
+  double feature_seconds = 0.0;
   int total_iterations() const { return iterations[0] + iterations[1] + iterations[2]; }
 };
 
