@@ -5,28 +5,36 @@ FRAMES_DIR ?= ../shared/bench/frames
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 SHOOT_FRAMES ?= $(FRAMES_DIR)/shoot-1.json
+comma := ,
 ALL_MODELS := torusknot.obj,armadillo.obj,bunny.ply,bunny-closed.obj,golf.obj,teapot.obj,dragon.ply,car.stl
 
 # QUICK=1: two models (one closed, one a polygon soup), 20 frames, into the build folder,
 # so the committed results/ stay as the last full run left them.
+# The drop scenario runs without `fcl` (FCL's public path): at 0.1 to 1 s a query, its
+# thousands of step queries would take hours, and the shoot scenario already shows how it fails.
 ifeq ($(QUICK),1)
   RESULTS_DIR ?= $(BUILD_DIR)/quick-results
   MODELS ?= golf.obj,teapot.obj
+  DROP_MODELS ?= golf.obj
+  DROP_ARGS ?= --drops 3
   BENCH_LIMIT := --limit=20
   MIN_TIME ?= 0.1
 else
   RESULTS_DIR ?= results
   MODELS ?= $(ALL_MODELS)
+  DROP_MODELS ?= torusknot.obj,bunny.ply
+  DROP_ARGS ?=
   BENCH_LIMIT :=
   MIN_TIME ?= 1
 endif
+DROP_METHODS ?= rssca,fcl-oriented,fast
 BENCH := $(BUILD_DIR)/bin/ccd-bench --models_dir=$(MODELS_DIR) --reference_dir=$(RESULTS_DIR)/reference \
          --min_time=$(MIN_TIME) $(BENCH_LIMIT)
 
 # Debian packages the suite builds and runs with; `make deps` installs the missing ones.
 DEB_PACKAGES := cmake g++ make python3 libeigen3-dev libassimp-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libfcl-dev libqhull-dev
 
-.PHONY: deps build test reproduce shoot bench check-results clean
+.PHONY: deps build test reproduce shoot drop bench check-results clean
 
 deps:
 	@missing=""; \
@@ -59,11 +67,23 @@ reproduce: deps build
 	$(PYTHON) experiments/machine_info.py $(RESULTS_DIR)/machine.json --build-dir $(BUILD_DIR) \
 	  --command "make reproduce$(if $(QUICK), QUICK=$(QUICK))"
 	$(MAKE) --no-print-directory shoot
+	$(MAKE) --no-print-directory drop
 
 shoot: build
 	$(BENCH) --scenario=shoot --frames=$(SHOOT_FRAMES) --models=$(MODELS) \
 	  --out=$(RESULTS_DIR)/shoot.csv --models_out=$(RESULTS_DIR)/models.csv \
 	  --benchmark_out=$(RESULTS_DIR)/shoot-benchmark.json --benchmark_out_format=json
+
+# The drop scenario: the step queries of a simulation recorded once, then every method.
+drop: build
+	mkdir -p $(RESULTS_DIR)/frames
+	for m in $(subst $(comma), ,$(DROP_MODELS)); do \
+	  $(BUILD_DIR)/bin/ccd-drop --model $(MODELS_DIR)/$$m --out $(RESULTS_DIR)/frames/drop-$${m%.*}.json $(DROP_ARGS) \
+	  || exit 1; \
+	done
+	$(BENCH) --scenario=drop --frames=$(RESULTS_DIR)/frames/drop-{model}.json --models=$(DROP_MODELS) \
+	  --methods=$(DROP_METHODS) --out=$(RESULTS_DIR)/drop.csv \
+	  --benchmark_out=$(RESULTS_DIR)/drop-benchmark.json --benchmark_out_format=json
 
 # The shoot-1 driver of the RSS-CA and baselines issues: every method on the torus knot
 # and the golf ball, with RSS-CA's goals against what it measured.

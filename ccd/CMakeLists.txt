@@ -14,6 +14,7 @@ add_library(ccd
   src/stage_upper.cpp
   src/stage_exact.cpp
   src/rssca.cpp
+  src/method_settings.cpp
 )
 target_include_directories(ccd PUBLIC include)
 target_link_libraries(ccd PUBLIC Eigen3::Eigen PRIVATE assimp::assimp)

@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "ccd/mesh.h"
+#include "command_line.h"
 #include "frames.h"
 #include "method_registry.h"
 #include "output_file.h"
@@ -69,22 +70,13 @@ std::vector<std::string> split_list(const std::string& text) {
 }
 
 // Takes the driver's own flags out of argv, leaving Google Benchmark's.
-Flags take_flags(int* argc, char** argv) {
+Flags take_flags(int* argc, char** argv) try {
   Flags f;
   int kept = 1;
   for (int i = 1; i < *argc; ++i) {
     const std::string a = argv[i];
     const auto eq = a.find('=');
     const std::string name = a.substr(0, eq), value = eq == std::string::npos ? "" : a.substr(eq + 1);
-    auto number = [&]() {
-      try {
-        std::size_t used = 0;
-        const double x = std::stod(value, &used);
-        if (used == value.size() && x > 0) return x;
-      } catch (const std::exception&) {
-      }
-      usage_error(name + " expects a positive number, got '" + value + "'");
-    };
     if (a == "--help" || a == "-h") {
       std::cout << kUsage;
       std::exit(0);
@@ -96,8 +88,8 @@ Flags take_flags(int* argc, char** argv) {
     else if (name == "--reference_dir") f.reference_dir = value;
     else if (name == "--out") f.out = value;
     else if (name == "--models_out") f.models_out = value;
-    else if (name == "--limit") f.limit = static_cast<long>(number());
-    else if (name == "--min_time") f.min_time = number();
+    else if (name == "--limit") f.limit = experiments::positive_count(name, value);
+    else if (name == "--min_time") f.min_time = experiments::positive_number(name, value);
     else if (a == "--goals") f.goals = true;
     else argv[kept++] = argv[i];
   }
@@ -105,6 +97,8 @@ Flags take_flags(int* argc, char** argv) {
   if (f.methods.empty())
     for (const auto& m : experiments::method_registry()) f.methods.push_back(m.name);
   return f;
+} catch (const std::invalid_argument& e) {
+  usage_error(e.what());
 }
 
 std::string stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "ccd/mesh.h"
+#include "command_line.h"
 #include "drop_scenario.h"
 #include "output_file.h"
 
@@ -39,15 +40,12 @@ int main(int argc, char** argv) {
       return argv[++i];
     };
     auto count = [&]() {
-      const std::string v = value();
       try {
-        std::size_t used = 0;
-        const long n = std::stol(v, &used);
-        if (used == v.size() && n > 0) return static_cast<int>(n);
-      } catch (const std::exception&) {
+        return static_cast<int>(experiments::positive_count(flag, value()));
+      } catch (const std::invalid_argument& e) {
+        std::cerr << "ccd-drop: " << e.what() << "\n";
+        std::exit(2);
       }
-      std::cerr << "ccd-drop: " << flag << " expects a positive whole number, got '" << v << "'\n";
-      std::exit(2);
     };
     if (flag == "--help" || flag == "-h") {
       std::cout << kUsage;

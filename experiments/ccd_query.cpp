@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "ccd/mesh.h"
+#include "command_line.h"
 #include "frames.h"
 #include "method_registry.h"
 #include "output_file.h"
@@ -49,49 +50,40 @@ struct Options {
   std::exit(2);
 }
 
-double parse_number(const std::string& flag, const char* text) {
-  char* end = nullptr;
-  const double x = std::strtod(text, &end);
-  if (end == text || *end != '\0' || !std::isfinite(x)) usage_error(flag + " expects a number, got '" + text + "'");
-  return x;
-}
-
 Options parse(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    auto value = [&]() -> const char* {
-      if (i + 1 >= argc) usage_error(flag + " needs a value");
-      return argv[++i];
-    };
-    if (flag == "--help" || flag == "-h") {
-      std::cout << kUsage;
-      std::exit(0);
-    } else if (flag == "--list-methods") {
-      for (const auto& m : experiments::method_registry()) std::cout << m.name << "\t" << m.summary << "\n";
-      std::exit(0);
-    } else if (flag == "--method") o.method = value();
-    else if (flag == "--moving") o.moving = value();
-    else if (flag == "--fixed") o.fixed = value();
-    else if (flag == "--frames") o.frames = value();
-    else if (flag == "--csv") o.csv = value();
-    else if (flag == "--threshold") {
-      o.threshold = parse_number(flag, value());
-      if (!(o.threshold > 0.0)) usage_error("--threshold must be positive");
-    } else if (flag == "--no-normalize") o.normalize = false;
-    else if (flag == "--quiet") o.quiet = true;
-    else if (flag == "--set") {
-      const std::string kv = value();
-      const auto eq = kv.find('=');
-      if (eq == std::string::npos || eq == 0) usage_error("--set expects KEY=VALUE, got '" + kv + "'");
-      o.settings[kv.substr(0, eq)] = kv.substr(eq + 1);
-    } else if (flag == "--repeat") {
-      o.repeat = static_cast<int>(parse_number(flag, value()));
-      if (o.repeat < 1) usage_error("--repeat must be at least 1");
-    } else if (flag == "--limit") {
-      o.limit = static_cast<long>(parse_number(flag, value()));
-      if (o.limit < 1) usage_error("--limit must be at least 1");
-    } else usage_error("unknown flag '" + flag + "'");
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string flag = argv[i];
+      auto value = [&]() -> const char* {
+        if (i + 1 >= argc) usage_error(flag + " needs a value");
+        return argv[++i];
+      };
+      if (flag == "--help" || flag == "-h") {
+        std::cout << kUsage;
+        std::exit(0);
+      } else if (flag == "--list-methods") {
+        for (const auto& m : experiments::method_registry()) std::cout << m.name << "\t" << m.summary << "\n";
+        std::exit(0);
+      } else if (flag == "--method") o.method = value();
+      else if (flag == "--moving") o.moving = value();
+      else if (flag == "--fixed") o.fixed = value();
+      else if (flag == "--frames") o.frames = value();
+      else if (flag == "--csv") o.csv = value();
+      else if (flag == "--threshold") o.threshold = experiments::positive_number(flag, value());
+      else if (flag == "--no-normalize") o.normalize = false;
+      else if (flag == "--quiet") o.quiet = true;
+      else if (flag == "--set") {
+        const std::string kv = value();
+        const auto eq = kv.find('=');
+        if (eq == std::string::npos || eq == 0) usage_error("--set expects KEY=VALUE, got '" + kv + "'");
+        o.settings[kv.substr(0, eq)] = kv.substr(eq + 1);
+      } else if (flag == "--repeat") o.repeat = static_cast<int>(experiments::positive_count(flag, value()));
+      else if (flag == "--limit") o.limit = experiments::positive_count(flag, value());
+      else usage_error("unknown flag '" + flag + "'");
+    }
+  } catch (const std::invalid_argument& e) {
+    usage_error(e.what());
   }
   if (o.moving.empty()) usage_error("--moving is required");
   if (o.frames.empty()) usage_error("--frames is required");

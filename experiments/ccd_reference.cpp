@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "ccd/mesh.h"
+#include "command_line.h"
 #include "frames.h"
 #include "output_file.h"
 #include "reference.h"
@@ -45,14 +46,11 @@ int main(int argc, char** argv) {
       return argv[++i];
     };
     auto number = [&]() {
-      const std::string v = value();
       try {
-        std::size_t used = 0;
-        const double x = std::stod(v, &used);
-        if (used == v.size() && x > 0.0) return x;
-      } catch (const std::exception&) {
+        return experiments::positive_number(flag, value());
+      } catch (const std::invalid_argument& e) {
+        usage_error(e.what());
       }
-      usage_error(flag + " expects a positive number, got '" + v + "'");
     };
     if (flag == "--help" || flag == "-h") {
       std::cout << kUsage;

@@ -4,7 +4,7 @@ the CSVs' schema, one cell per model and method (frames or a 'not applicable' ro
 its reason), verdicts from the known set, and RSS-CA correct on every frame. Lists every
 answer of any method that is not correct. Standard library only.
 
-Usage: check_results.py RESULTS_DIR [--frames N]
+Usage: check_results.py RESULTS_DIR [--frames N]   (shoot.csv, and drop.csv when present)
 Exit status: 0 all checks hold, 1 a check failed, 2 a file is missing or malformed.
 """
 import argparse
@@ -42,28 +42,32 @@ def main():
             failures.append(f"{name} missing")
 
     rows = read_csv(os.path.join(args.results_dir, "shoot.csv"), SHOOT_COLUMNS)
+    drop_path = os.path.join(args.results_dir, "drop.csv")
+    if os.path.exists(drop_path):
+        rows += read_csv(drop_path, SHOOT_COLUMNS)
     models = read_csv(os.path.join(args.results_dir, "models.csv"), MODEL_COLUMNS)
     cells = collections.defaultdict(list)
     for r in rows:
-        cells[(r["model"], r["method"])].append(r)
+        cells[(r["scenario"], r["model"], r["method"])].append(r)
         if r["verdict"] not in VERDICTS:
             failures.append(f"{r['model']} {r['method']} frame {r['frame']}: unknown verdict {r['verdict']!r}")
-    model_cells = {(m["model"], m["method"]): m for m in models}
-    if set(model_cells) != set(cells):
+    model_cells = {(m["model"], m["method"]) for m in models}
+    if model_cells != {(model, method) for scenario, model, method in cells if scenario == "shoot"}:
         failures.append("models.csv and shoot.csv name different (model, method) cells")
 
-    for (model, method), cell in sorted(cells.items()):
+    for (scenario, model, method), cell in sorted(cells.items()):
+        model = f"{scenario}/{model}"
         if len(cell) == 1 and cell[0]["frame"] == "-1":
             if not cell[0]["note"]:
                 failures.append(f"{model} {method}: {cell[0]['status']} without a reason")
-            print(f"{model:16} {method:13} {cell[0]['status']}: {cell[0]['note']}")
+            print(f"{model:22} {method:13} {cell[0]['status']}: {cell[0]['note']}")
             continue
         frames = [int(r["frame"]) for r in cell]
         if frames != list(range(len(frames))) or (args.frames and len(frames) != args.frames):
             failures.append(f"{model} {method}: frames {frames[:3]}... not 0..{(args.frames or len(frames)) - 1}")
         wrong = [r for r in cell if r["verdict"] != "correct"]
         counts = collections.Counter(r["verdict"] for r in wrong)
-        print(f"{model:16} {method:13} {len(cell)} frames, not correct: "
+        print(f"{model:22} {method:13} {len(cell)} frames, not correct: "
               + (", ".join(f"{v} {n}" for v, n in sorted(counts.items())) or "none"))
         for r in wrong:
             print(f"    frame {r['frame']}: {r['verdict']} (toc {r['toc']}, t_thr {r['t_thr']}, "

@@ -146,10 +146,11 @@ Verdict classify(const ReferenceAnswer& reference, const ccd::CcdResult& result,
                  double threshold) {
   if (result.status != ccd::QueryStatus::ok) return Verdict::gave_up;
   if (!result.collide) return reference.t_thr >= 0.0 ? Verdict::missed : Verdict::correct;
-  // The reference distance at the reported time decides whether a contact is there at all.
-  if (distance_at_toc > threshold) return reference.t_thr >= 0.0 ? Verdict::early : Verdict::false_contact;
+  if (reference.t_thr < 0.0) return distance_at_toc > threshold ? Verdict::false_contact : Verdict::correct;
+  // After touching is late whatever the distance there; before it, the reference distance
+  // at the reported time decides.
   if (reference.t_touch >= 0.0 && result.toc >= reference.t_touch) return Verdict::late;
-  return Verdict::correct;
+  return distance_at_toc > threshold ? Verdict::early : Verdict::correct;
 }
 
 const char* verdict_name(Verdict v) {

@@ -9,6 +9,7 @@
 #include <fcl/narrowphase/distance.h>
 
 #include "fcl_model.h"
+#include "ccd/method_settings.h"
 #include "fcl_motion.h"
 
 namespace baselines {
@@ -85,12 +86,6 @@ class BvEngine final : public FclCa::Engine {
   std::shared_ptr<fcl::BVHModel<BV>> moving_, fixed_;
 };
 
-bool parse_switch(const std::string& key, const std::string& value) {
-  if (value == "on") return true;
-  if (value == "off") return false;
-  throw std::invalid_argument("setting " + key + " expects on or off, got '" + value + "'");
-}
-
 }  // namespace
 
 FclCaOptions fcl_ca_options(FclMode mode, const ccd::MethodSettings& settings) {
@@ -102,7 +97,7 @@ FclCaOptions fcl_ca_options(FclMode mode, const ccd::MethodSettings& settings) {
       else if (value == "rss") o.bv = FclBv::rss;
       else throw std::invalid_argument("setting bv expects obbrss or rss, got '" + value + "'");
     } else if (key == "features") {
-      o.features = parse_switch(key, value);
+      o.features = ccd::setting_switch("fcl", key, value);
     } else {
       throw std::invalid_argument("unknown FCL setting '" + key + "' (known: bv, features)");
     }

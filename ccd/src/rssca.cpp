@@ -2,30 +2,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ccd/method_settings.h"
 #include "stages.h"
 
 namespace ccd {
 namespace {
-
-bool parse_switch(const std::string& key, const std::string& value) {
-  if (value == "on" || value == "1" || value == "true") return true;
-  if (value == "off" || value == "0" || value == "false") return false;
-  throw std::invalid_argument("rssca setting " + key + "=" + value + ": expected on or off");
-}
-
-double parse_number(const std::string& key, const std::string& value, double lo, double hi) {
-  std::size_t used = 0;
-  double x = 0.0;
-  try {
-    x = std::stod(value, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != value.size() || !(x >= lo && x <= hi))
-    throw std::invalid_argument("rssca setting " + key + "=" + value + ": expected a number in [" +
-                                std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  return x;
-}
 
 ExactStepBound parse_exact_bound(const std::string& value) {
   if (value == "radius") return ExactStepBound::model_radius;
@@ -39,17 +20,17 @@ ExactStepBound parse_exact_bound(const std::string& value) {
 RssCaOptions rssca_options(const MethodSettings& settings) {
   RssCaOptions o;
   for (const auto& [key, value] : settings) {
-    if (key == "stage1") o.sphere_stage = parse_switch(key, value);
-    else if (key == "stage2") o.upper_stage = parse_switch(key, value);
-    else if (key == "upper_start") o.upper_start = parse_number(key, value, 0.0, 1.0);
-    else if (key == "upper_stop") o.upper_stop = parse_number(key, value, 0.0, 1.0);
-    else if (key == "tracking") o.front_tracking = parse_switch(key, value);
-    else if (key == "tracking_change") o.tracking_change = parse_number(key, value, 0.0, 1.0);
-    else if (key == "aging") o.front_aging = parse_switch(key, value);
+    if (key == "stage1") o.sphere_stage = setting_switch("rssca", key, value);
+    else if (key == "stage2") o.upper_stage = setting_switch("rssca", key, value);
+    else if (key == "upper_start") o.upper_start = setting_number("rssca", key, value, 0.0, 1.0);
+    else if (key == "upper_stop") o.upper_stop = setting_number("rssca", key, value, 0.0, 1.0);
+    else if (key == "tracking") o.front_tracking = setting_switch("rssca", key, value);
+    else if (key == "tracking_change") o.tracking_change = setting_number("rssca", key, value, 0.0, 1.0);
+    else if (key == "aging") o.front_aging = setting_switch("rssca", key, value);
     else if (key == "exact_bound") o.exact_bound = parse_exact_bound(value);
-    else if (key == "contact_margin") o.contact_margin = parse_number(key, value, 0.0, 0.999);
-    else if (key == "max_iterations") o.max_iterations = static_cast<int>(parse_number(key, value, 1.0, 1e9));
-    else if (key == "leaf_size") o.bvh.max_leaf_triangles = static_cast<int>(parse_number(key, value, 1.0, 64.0));
+    else if (key == "contact_margin") o.contact_margin = setting_number("rssca", key, value, 0.0, 0.999);
+    else if (key == "max_iterations") o.max_iterations = static_cast<int>(setting_number("rssca", key, value, 1.0, 1e9));
+    else if (key == "leaf_size") o.bvh.max_leaf_triangles = static_cast<int>(setting_number("rssca", key, value, 1.0, 64.0));
     else throw std::invalid_argument("unknown rssca setting '" + key + "'");
   }
   return o;

@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "ccd/method_settings.h"
 #include "ccd/triangle_distance.h"
 
 namespace fast {
@@ -13,26 +14,6 @@ namespace {
 using ccd::Vec3;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
-bool parse_switch(const std::string& key, const std::string& value) {
-  if (value == "on" || value == "1" || value == "true") return true;
-  if (value == "off" || value == "0" || value == "false") return false;
-  throw std::invalid_argument("fast setting " + key + "=" + value + ": expected on or off");
-}
-
-double parse_number(const std::string& key, const std::string& value, double lo, double hi) {
-  std::size_t used = 0;
-  double x = 0.0;
-  try {
-    x = std::stod(value, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != value.size() || !(x >= lo && x <= hi))
-    throw std::invalid_argument("fast setting " + key + "=" + value + ": expected a number in [" +
-                                std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  return x;
-}
 
 ccd::Triangle slot_triangle(const HullTree& tree, std::int32_t slot) {
   const auto& t = tree.slot_triangle(slot);
@@ -44,9 +25,9 @@ ccd::Triangle slot_triangle(const HullTree& tree, std::int32_t slot) {
 FastCaOptions fast_options(const ccd::MethodSettings& settings) {
   FastCaOptions o;
   for (const auto& [key, value] : settings) {
-    if (key == "contact_margin") o.contact_margin = parse_number(key, value, 0.0, 0.999);
-    else if (key == "max_iterations") o.max_iterations = static_cast<int>(parse_number(key, value, 1.0, 1e9));
-    else if (key == "tracking") o.front_tracking = parse_switch(key, value);
+    if (key == "contact_margin") o.contact_margin = ccd::setting_number("fast", key, value, 0.0, 0.999);
+    else if (key == "max_iterations") o.max_iterations = static_cast<int>(ccd::setting_number("fast", key, value, 1.0, 1e9));
+    else if (key == "tracking") o.front_tracking = ccd::setting_switch("fast", key, value);
     else if (key == "cache") o.cache_dir = value;
     else throw std::invalid_argument("unknown fast setting '" + key + "'");
   }

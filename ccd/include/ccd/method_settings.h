@@ -1,0 +1,16 @@
+// Reading a method's "key=value" settings (MethodSettings), the same way for every method.
+#pragma once
+
+#include <string>
+
+namespace ccd {
+
+// "on", "true" or "1" / "off", "false" or "0"; throws std::invalid_argument naming the
+// method, the key and the value otherwise.
+bool setting_switch(const std::string& method, const std::string& key, const std::string& value);
+
+// A number in [lo, hi]; throws std::invalid_argument naming the method, key and value.
+double setting_number(const std::string& method, const std::string& key, const std::string& value, double lo,
+                      double hi);
+
+}  // namespace ccd
