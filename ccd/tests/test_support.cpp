@@ -1,6 +1,7 @@
 #include "test_support.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -8,6 +9,7 @@
 #include <numeric>
 #include <sstream>
 #include <tuple>
+#include <utility>
 
 namespace ccd_test {
 
@@ -72,17 +74,18 @@ Mesh random_triangle_soup(int count, double extent, double max_size, std::uint32
   return mesh;
 }
 
-Mesh sphere_mesh(double radius, int stacks, int slices) {
+Mesh sphere_mesh(double radius, int stacks, int slices, double bumps) {
   const double pi = std::acos(-1.0);
   Mesh mesh;
-  mesh.name = "sphere";
-  mesh.vertices.push_back(Vec3(0, 0, radius));
+  mesh.name = bumps == 0.0 ? "sphere" : "bumpy-sphere";
+  mesh.vertices.push_back(Vec3(0, 0, radius));  // the bumps vanish at the poles
   for (int i = 1; i < stacks; ++i) {
     const double polar = pi * i / stacks;
     for (int j = 0; j < slices; ++j) {
       const double azimuth = 2.0 * pi * j / slices;
-      mesh.vertices.push_back(radius * Vec3(std::sin(polar) * std::cos(azimuth), std::sin(polar) * std::sin(azimuth),
-                                            std::cos(polar)));
+      const double r = radius * (1.0 + bumps * std::sin(3.0 * azimuth) * std::sin(2.0 * polar));
+      mesh.vertices.push_back(r * Vec3(std::sin(polar) * std::cos(azimuth), std::sin(polar) * std::sin(azimuth),
+                                       std::cos(polar)));
     }
   }
   mesh.vertices.push_back(Vec3(0, 0, -radius));
@@ -95,6 +98,39 @@ Mesh sphere_mesh(double radius, int stacks, int slices) {
       mesh.triangles.push_back({ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)});
     }
   for (int j = 0; j < slices; ++j) mesh.triangles.push_back({ring(stacks - 1, j), south, ring(stacks - 1, j + 1)});
+  return mesh;
+}
+
+Mesh icosphere_mesh(double radius, int subdivisions) {
+  const double g = (1.0 + std::sqrt(5.0)) / 2.0;
+  Mesh mesh;
+  mesh.name = "icosphere";
+  mesh.vertices = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g},
+                   {0, -1, -g}, {0, 1, -g}, {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
+  mesh.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                    {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+                    {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+  for (int level = 0; level < subdivisions; ++level) {
+    // Shared edges get one midpoint, so the mesh stays closed.
+    std::map<std::pair<std::int32_t, std::int32_t>, std::int32_t> midpoints;
+    auto midpoint = [&](std::int32_t a, std::int32_t b) {
+      const auto key = std::minmax(a, b);
+      const auto found = midpoints.find(key);
+      if (found != midpoints.end()) return found->second;
+      mesh.vertices.push_back((mesh.vertices[static_cast<std::size_t>(a)] + mesh.vertices[static_cast<std::size_t>(b)]) / 2.0);
+      return midpoints[key] = static_cast<std::int32_t>(mesh.vertices.size()) - 1;
+    };
+    std::vector<std::array<std::int32_t, 3>> finer;
+    for (const auto& t : mesh.triangles) {
+      const std::int32_t ab = midpoint(t[0], t[1]), bc = midpoint(t[1], t[2]), ca = midpoint(t[2], t[0]);
+      finer.push_back({t[0], ab, ca});
+      finer.push_back({t[1], bc, ab});
+      finer.push_back({t[2], ca, bc});
+      finer.push_back({ab, bc, ca});
+    }
+    mesh.triangles = std::move(finer);
+  }
+  for (Vec3& v : mesh.vertices) v = v.normalized() * radius;
   return mesh;
 }
 
@@ -157,6 +193,26 @@ Mesh box_mesh(const Vec3& half_size, int subdivisions) {
         }
     }
   return mesh;
+}
+
+Mesh unwelded_mesh(const Mesh& mesh) {
+  Mesh out;
+  out.name = mesh.name + "-unwelded";
+  for (const auto& t : mesh.triangles) {
+    const auto base = static_cast<std::int32_t>(out.vertices.size());
+    for (std::int32_t v : t) out.vertices.push_back(mesh.vertices[static_cast<std::size_t>(v)]);
+    out.triangles.push_back({base, base + 1, base + 2});
+  }
+  return out;
+}
+
+Mesh with_fin(const Mesh& mesh, std::size_t triangle, const Vec3& apex) {
+  Mesh out = mesh;
+  out.name = mesh.name + "-fin";
+  const auto t = mesh.triangles[triangle];
+  out.vertices.push_back(apex);
+  out.triangles.push_back({t[0], t[1], static_cast<std::int32_t>(out.vertices.size() - 1)});
+  return out;
 }
 
 void append_mesh(Mesh& into, const Mesh& part, const Vec3& offset) {
@@ -523,6 +579,16 @@ MotionReference::Crossing MotionReference::first_time_at_most(double level, doub
   if (out.kind == Kind::unresolved) return out;
   if (d1 <= level) return {Kind::found, t1};
   return {Kind::none, t1};
+}
+
+ReferenceContact reference_contact(const MotionReference& reference, double threshold) {
+  return {reference.first_time_at_most(threshold), reference.first_time_at_most(0.0)};
+}
+
+ReferenceContact reference_contact(const Mesh& moving, const Mesh& fixed, const ccd::CcdQuery& query,
+                                   double resolution) {
+  const CulledDistance distance(moving, fixed);
+  return reference_contact(MotionReference(distance, moving, query, resolution), query.threshold);
 }
 
 }  // namespace ccd_test

@@ -38,12 +38,22 @@ Triangle random_triangle(std::mt19937& rng, const Vec3& center, double size);
 // `count` triangles of size up to `max_size` with centres uniform in a cube of half side
 // `extent`: no shared vertices, intersections allowed.
 Mesh random_triangle_soup(int count, double extent, double max_size, std::uint32_t seed);
-// Closed 2-manifolds: a UV sphere (2 * slices * (stacks - 1) triangles), a torus about the
-// z axis (2 * major * minor triangles), and an axis-aligned box with each face a
-// subdivisions x subdivisions grid (12 * subdivisions^2 triangles).
-Mesh sphere_mesh(double radius, int stacks, int slices);
+// Closed 2-manifolds: a UV sphere (2 * slices * (stacks - 1) triangles, outward winding;
+// `bumps` > 0 scales the radius by 1 + bumps sin(3 azimuth) sin(2 polar), so the surface is
+// no longer convex), a subdivided icosahedron with its vertices on the sphere
+// (20 * 4^subdivisions triangles), a torus about the z axis (2 * major * minor triangles),
+// and an axis-aligned box with each face a subdivisions x subdivisions grid
+// (12 * subdivisions^2 triangles).
+Mesh sphere_mesh(double radius, int stacks, int slices, double bumps = 0.0);
+Mesh icosphere_mesh(double radius, int subdivisions);
 Mesh torus_mesh(double major_radius, double minor_radius, int major_segments, int minor_segments);
 Mesh box_mesh(const Vec3& half_size, int subdivisions);
+// The same triangles, each with its own three vertices (as STL files store them).
+Mesh unwelded_mesh(const Mesh& mesh);
+// `mesh` with a fin on the first edge of triangle `triangle`: one more triangle from that
+// edge to a new vertex `apex`, so the edge has three faces and the fin's other two edges
+// one each (not a 2-manifold any more).
+Mesh with_fin(const Mesh& mesh, std::size_t triangle, const Vec3& apex);
 // Appends `part` moved by `offset` to `into` (vertices are not shared).
 void append_mesh(Mesh& into, const Mesh& part, const Vec3& offset = Vec3::Zero());
 // Max |x| over the vertices the triangles use: the reach of the model from its origin.
@@ -173,5 +183,19 @@ class MotionReference {
   double far_;
   mutable std::int64_t evaluations_ = 0;
 };
+
+// The first contact along a query by that certified subdivision: the first time the
+// distance is at most the query's threshold, and the first time it is 0.
+struct ReferenceContact {
+  MotionReference::Crossing threshold;
+  MotionReference::Crossing touch;
+  bool reaches_threshold() const { return threshold.kind == MotionReference::Kind::found; }
+  bool touches() const { return touch.kind == MotionReference::Kind::found; }
+  // Certified: the distance stays above the threshold on all of [0, 1].
+  bool misses() const { return threshold.kind == MotionReference::Kind::none; }
+};
+ReferenceContact reference_contact(const MotionReference& reference, double threshold);
+ReferenceContact reference_contact(const Mesh& moving, const Mesh& fixed, const ccd::CcdQuery& query,
+                                   double resolution = 1e-9);
 
 }  // namespace ccd_test

@@ -8,15 +8,15 @@
 
 #include "fast/convex_decomposition.h"
 #include "fast/hull_tree.h"
-#include "test_meshes.h"
+#include "test_support.h"
 
 namespace {
 
 using ccd::Vec3;
 
 std::vector<ccd::Mesh> meshes() {
-  return {fast_test::sphere(16, 10, 1.0), fast_test::sphere(24, 14, 1.0, 0.15), fast_test::torus(24, 10, 1.0, 0.35),
-          fast_test::unwelded(fast_test::torus(16, 8, 1.0, 0.5))};
+  return {ccd_test::sphere_mesh(1.0, 10, 16), ccd_test::sphere_mesh(1.0, 14, 24, 0.15),
+          ccd_test::torus_mesh(1.0, 0.35, 24, 10), ccd_test::unwelded_mesh(ccd_test::torus_mesh(1.0, 0.5, 16, 8))};
 }
 
 // Number of the patch's faces reachable from its first over shared edges.
@@ -52,7 +52,7 @@ TEST(ConvexDecomposition, CoversEveryTriangleOnceWithConnectedConvexPatches) {
 }
 
 TEST(ConvexDecomposition, ConvexSurfaceIsOnePatchAndNonConvexOneIsNot) {
-  const fast::WeldedMesh ball = fast::weld(fast_test::sphere(16, 10, 1.0));
+  const fast::WeldedMesh ball = fast::weld(ccd_test::sphere_mesh(1.0, 10, 16));
   fast::DecompositionOptions unbounded = fast::default_decomposition_options(ball);
   unbounded.max_depth = INFINITY;
   EXPECT_EQ(fast::decompose_convex(ball, unbounded).patch_count(), 1u);
@@ -63,7 +63,7 @@ TEST(ConvexDecomposition, ConvexSurfaceIsOnePatchAndNonConvexOneIsNot) {
   for (std::size_t p = 0; p < caps.patch_count(); ++p)
     EXPECT_TRUE(fast::patch_is_convex(ball, caps.patch_triangles.data() + caps.patch_start[p],
                                       caps.patch_start[p + 1] - caps.patch_start[p], shallow));
-  const fast::WeldedMesh ring = fast::weld(fast_test::torus(24, 10, 1.0, 0.35));
+  const fast::WeldedMesh ring = fast::weld(ccd_test::torus_mesh(1.0, 0.35, 24, 10));
   const fast::DecompositionOptions options = fast::default_decomposition_options(ring);
   EXPECT_GT(fast::decompose_convex(ring, options).patch_count(), 2u);
   // The whole torus is not convex, so the check must be able to say no.

@@ -1,18 +1,22 @@
-// The FAST-like CCD answer against a brute-force reference on small closed meshes: every
-// contact is real (distance at most the threshold) and no later than the first touching;
-// every "no contact" is certified to stay above the threshold over [0, 1].
+// The FAST-like CCD answer against the brute-force reference of ccd_test (certified time
+// subdivision) on small closed meshes: every contact is real (distance at most the
+// threshold) and no later than the first touching; every "no contact" is certified to stay
+// above the threshold over [0, 1].
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <random>
 
 #include "fast/fast_ca.h"
-#include "reference.h"
-#include "test_meshes.h"
+#include "test_support.h"
 
 namespace {
 
 using ccd::Vec3;
+using Kind = ccd_test::MotionReference::Kind;
+
+// Intervals of the reference's time subdivision are certified down to this length.
+constexpr double kResolution = 1e-10;
 
 struct Counts {
   int contacts = 0, misses = 0;
@@ -41,29 +45,29 @@ Counts check_against_reference(const ccd::Mesh& moving, const ccd::Mesh& fixed, 
   fast::FastCaOptions options;
   options.cache_dir.clear();
   fast::FastCa method(moving, fixed, options);
+  const ccd_test::CulledDistance distance(moving, fixed);
   std::mt19937 rng(seed);
   Counts counts;
   for (int k = 0; k < queries; ++k) {
     const ccd::CcdQuery q = random_query(rng, 2.0, 1e-3);
+    const ccd_test::MotionReference reference(distance, moving, q, kResolution);
     // As in the scenario, the models are apart at both ends of the motion.
-    if (fast_test::mesh_distance(moving, q.moving.at(0.0), fixed, q.fixed) <= q.threshold ||
-        fast_test::mesh_distance(moving, q.moving.at(1.0), fixed, q.fixed) <= q.threshold)
-      continue;
+    if (reference.at(0.0).distance <= q.threshold || reference.at(1.0).distance <= q.threshold) continue;
     const ccd::CcdResult r = method.query(q);
     EXPECT_EQ(r.status, ccd::QueryStatus::ok);
     if (r.collide) {
       ++counts.contacts;
       // A real contact: the distance at t_c is at most the threshold ...
-      const double d = fast_test::mesh_distance(moving, q.moving.at(r.toc), fixed, q.fixed);
+      const double d = reference.at(r.toc).distance;
       EXPECT_LE(d, q.threshold) << "query " << k << " at t = " << r.toc;
       EXPECT_NEAR(d, r.distance, 1e-9) << "query " << k;
       EXPECT_NEAR((r.point_moving - r.point_fixed).norm(), r.distance, 1e-9);
       // ... and the models never touch before it.
-      EXPECT_TRUE(fast_test::certified_above(moving, q.moving, fixed, q.fixed, 0.0, r.toc, 0.0))
+      EXPECT_EQ(reference.first_time_at_most(0.0, 0.0, r.toc).kind, Kind::none)
           << "query " << k << ": touching before t = " << r.toc;
     } else {
       ++counts.misses;
-      EXPECT_TRUE(fast_test::certified_above(moving, q.moving, fixed, q.fixed, 0.0, 1.0, q.threshold))
+      EXPECT_EQ(reference.first_time_at_most(q.threshold).kind, Kind::none)
           << "query " << k << ": a contact was missed";
     }
   }
@@ -71,14 +75,15 @@ Counts check_against_reference(const ccd::Mesh& moving, const ccd::Mesh& fixed, 
 }
 
 TEST(FastCa, TorusAgainstTorusMatchesTheReference) {
-  const ccd::Mesh ring = fast_test::torus(16, 8, 1.0, 0.3);
+  const ccd::Mesh ring = ccd_test::torus_mesh(1.0, 0.3, 16, 8);
   const Counts c = check_against_reference(ring, ring, 60, 11);
   EXPECT_GT(c.contacts, 10);
   EXPECT_GT(c.misses, 5);
 }
 
 TEST(FastCa, BumpySphereAgainstTorusMatchesTheReference) {
-  const Counts c = check_against_reference(fast_test::sphere(14, 8, 0.8, 0.15), fast_test::torus(16, 8, 1.0, 0.3), 60, 12);
+  const Counts c = check_against_reference(ccd_test::sphere_mesh(0.8, 8, 14, 0.15), ccd_test::torus_mesh(1.0, 0.3, 16, 8),
+                                           60, 12);
   EXPECT_GT(c.contacts, 10);
   EXPECT_GT(c.misses, 5);
 }
@@ -86,7 +91,7 @@ TEST(FastCa, BumpySphereAgainstTorusMatchesTheReference) {
 TEST(FastCa, CachedTreeGivesTheSameAnswers) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "fast_ca_test_cache";
   std::filesystem::remove_all(dir);
-  const ccd::Mesh ring = fast_test::torus(16, 8, 1.0, 0.3);
+  const ccd::Mesh ring = ccd_test::torus_mesh(1.0, 0.3, 16, 8);
   fast::FastCaOptions options;
   options.cache_dir = dir.string();
   fast::FastCa built(ring, ring, options);

@@ -1,59 +1,50 @@
-// Both FCL methods against the brute-force reference on small closed meshes, in frames
-// like the shoot scenario's. Asserted: what FCL documents or guarantees (conservative
-// advancement never reports a contact after the models touch; the contact features are
-// the distance at FCL's pose). FCL's known failures (README.md) are counted and printed.
+// Both FCL methods against the brute-force references of ccd_test (exhaustive distance,
+// certified time subdivision) on small closed meshes, in frames like the shoot scenario's.
+// Asserted: what FCL documents or guarantees (conservative advancement never reports a
+// contact after the models touch; the contact features are the distance at FCL's pose).
+// FCL's known failures (README.md) are counted and printed.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "fcl_ca.h"
-#include "reference.h"
-#include "test_meshes.h"
+#include "test_support.h"
 
 namespace {
 
 using baselines::FclCa;
 using baselines::FclCaOptions;
 using baselines::FclMode;
-using baselines::test::ReferenceContact;
+using ccd_test::random_unit_vector;
+using ccd_test::ReferenceContact;
 
 constexpr double kThreshold = 1e-3;
 constexpr int kFrames = 12;
-constexpr int kSamples = 160;
-
-ccd::Vec3 random_unit(std::mt19937& rng) {
-  std::normal_distribution<double> n;
-  return ccd::Vec3(n(rng), n(rng), n(rng)).normalized();
-}
-
-double bounding_radius(const ccd::Mesh& mesh) {
-  double r = 0.0;
-  for (const ccd::Vec3& v : mesh.vertices) r = std::max(r, v.norm());
-  return r;
-}
 
 // scenario.md's shoot frames at small scale: from one side of the fixed model to the
 // other, passing it at a random offset (some frames hit, some miss), spin pi/4.
 std::vector<ccd::CcdQuery> shoot_frames(const ccd::Mesh& moving, const ccd::Mesh& fixed, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const double reach = bounding_radius(moving) + bounding_radius(fixed);
+  const double reach = ccd_test::max_vertex_norm(moving) + ccd_test::max_vertex_norm(fixed);
   std::vector<ccd::CcdQuery> frames;
   for (int k = 0; k < kFrames; ++k) {
     ccd::CcdQuery q;
     q.threshold = kThreshold;
-    q.fixed.rotation = Eigen::AngleAxisd(2.0 * std::acos(-1.0) * unit(rng), random_unit(rng)).toRotationMatrix();
-    const ccd::Vec3 direction = random_unit(rng);
-    ccd::Vec3 side = direction.cross(random_unit(rng)).normalized();
+    q.fixed.rotation = Eigen::AngleAxisd(2.0 * std::acos(-1.0) * unit(rng), random_unit_vector(rng)).toRotationMatrix();
+    const ccd::Vec3 direction = random_unit_vector(rng);
+    ccd::Vec3 side = direction.cross(random_unit_vector(rng)).normalized();
     const ccd::Vec3 offset = side * (1.2 * reach * unit(rng));
-    q.moving.start.rotation = Eigen::AngleAxisd(2.0 * std::acos(-1.0) * unit(rng), random_unit(rng)).toRotationMatrix();
+    q.moving.start.rotation = Eigen::AngleAxisd(2.0 * std::acos(-1.0) * unit(rng), random_unit_vector(rng)).toRotationMatrix();
     q.moving.start.translation = 2.0 * reach * direction + offset;
     q.moving.end_translation = -2.0 * reach * direction + offset;
-    q.moving.spin_axis = random_unit(rng);
+    q.moving.spin_axis = random_unit_vector(rng);
     q.moving.spin_angle = std::acos(-1.0) / 4.0;
     frames.push_back(q);
   }
@@ -69,15 +60,15 @@ struct Scene {
 
 const std::vector<Scene>& scenes() {
   static const std::vector<Scene> all = [] {
-    auto sphere = std::make_shared<const ccd::Mesh>(baselines::test::icosphere(1.0, 1));
-    auto ring = std::make_shared<const ccd::Mesh>(baselines::test::torus(1.0, 0.35, 10, 6));
+    auto sphere = std::make_shared<const ccd::Mesh>(ccd_test::icosphere_mesh(1.0, 1));
+    auto ring = std::make_shared<const ccd::Mesh>(ccd_test::torus_mesh(1.0, 0.35, 10, 6));
     std::vector<Scene> s = {{"sphere vs the same sphere", sphere, sphere, {}, {}},
                             {"torus vs sphere", ring, sphere, {}, {}}};
     unsigned seed = 1;
     for (Scene& scene : s) {
       scene.frames = shoot_frames(*scene.moving, *scene.fixed, seed++);
       for (const ccd::CcdQuery& q : scene.frames)
-        scene.reference.push_back(baselines::test::reference_contact(*scene.moving, *scene.fixed, q, kSamples));
+        scene.reference.push_back(ccd_test::reference_contact(*scene.moving, *scene.fixed, q));
     }
     return s;
   }();
@@ -87,18 +78,18 @@ const std::vector<Scene>& scenes() {
 // The triangle pair, points and distance are FCL's distance at the contact pose.
 void expect_features_at_contact(const Scene& scene, const ccd::CcdQuery& q, const ccd::CcdResult& r) {
   const ccd::Pose moving = q.moving.at(r.toc);
-  const auto brute = baselines::test::brute_distance(*scene.moving, moving, *scene.fixed, q.fixed);
+  const auto brute = ccd_test::exhaustive_distance(*scene.moving, moving, *scene.fixed, q.fixed);
   const double tolerance = 1e-9;
   EXPECT_NEAR(r.distance, brute.distance, tolerance);
   ASSERT_GE(r.tri_moving, 0);
   ASSERT_GE(r.tri_fixed, 0);
-  const double pair = ccd::triangle_distance(baselines::test::world_triangle(*scene.moving, r.tri_moving, moving),
-                                             baselines::test::world_triangle(*scene.fixed, r.tri_fixed, q.fixed))
-                          .distance;
+  const ccd::Triangle tri_moving = ccd_test::triangle_at(*scene.moving, static_cast<std::size_t>(r.tri_moving), moving);
+  const ccd::Triangle tri_fixed = ccd_test::triangle_at(*scene.fixed, static_cast<std::size_t>(r.tri_fixed), q.fixed);
+  const double pair = ccd::triangle_distance(tri_moving, tri_fixed).distance;
   EXPECT_NEAR(pair, brute.distance, tolerance) << "the reported triangle pair does not realise the distance";
   // World coordinates: each point lies on its triangle where the models are at toc.
-  EXPECT_LT(baselines::test::point_triangle_distance(r.point_moving, *scene.moving, r.tri_moving, moving), tolerance);
-  EXPECT_LT(baselines::test::point_triangle_distance(r.point_fixed, *scene.fixed, r.tri_fixed, q.fixed), tolerance);
+  EXPECT_LT(ccd_test::point_triangle_distance(r.point_moving, tri_moving), tolerance);
+  EXPECT_LT(ccd_test::point_triangle_distance(r.point_fixed, tri_fixed), tolerance);
   EXPECT_NEAR((r.point_moving - r.point_fixed).norm(), r.distance, tolerance);
 }
 
@@ -128,17 +119,17 @@ void run_method(FclMode mode, const char* label,
       if (r.collide) {
         ++tally.contacts;
         expect_features_at_contact(scene, q, r);
-        distance_at_toc = baselines::test::brute_distance(*scene.moving, q.moving.at(r.toc), *scene.fixed, q.fixed).distance;
+        distance_at_toc = ccd_test::exhaustive_distance(*scene.moving, q.moving.at(r.toc), *scene.fixed, q.fixed).distance;
         if (distance_at_toc > q.threshold) ++tally.above_threshold;
-        if (ref.touches && r.toc >= ref.t_touch) ++tally.after_touch;
-        if (!ref.reaches_threshold) ++tally.reported_no_threshold;
-      } else if (ref.reaches_threshold) {
+        if (ref.touches() && r.toc >= ref.touch.t) ++tally.after_touch;
+        if (!ref.reaches_threshold()) ++tally.reported_no_threshold;
+      } else if (ref.reaches_threshold()) {
         ++tally.missed;
       }
       check(ref, r, distance_at_toc);
       std::printf("  %-8s %-26s frame %2zu: reference %s t_thr %.6f t_touch %.6f | FCL %s toc %.6f distance %.3g\n",
-                  label, scene.name.c_str(), k, ref.reaches_threshold ? "contact" : "miss   ", ref.t_thr, ref.t_touch,
-                  r.collide ? "contact" : "miss   ", r.toc, distance_at_toc);
+                  label, scene.name.c_str(), k, ref.reaches_threshold() ? "contact" : "miss   ", ref.threshold.t,
+                  ref.touch.t, r.collide ? "contact" : "miss   ", r.toc, distance_at_toc);
     }
     std::printf("%s on %s: %d/%d contacts; missed %d, after touching %d, distance above threshold %d, "
                 "contact where the reference never reaches the threshold %d\n",
@@ -151,8 +142,8 @@ TEST(FclCa, ReferenceSeesBothHitsAndMisses) {
   for (const Scene& scene : scenes()) {
     int touching = 0, clear = 0;
     for (const ReferenceContact& ref : scene.reference) {
-      touching += ref.touches ? 1 : 0;
-      clear += ref.min_sampled_distance - ref.sample_motion > kThreshold ? 1 : 0;
+      touching += ref.touches() ? 1 : 0;
+      clear += ref.misses() ? 1 : 0;
     }
     EXPECT_GT(touching, 0) << scene.name;
     EXPECT_GT(clear, 0) << scene.name;
@@ -162,14 +153,14 @@ TEST(FclCa, ReferenceSeesBothHitsAndMisses) {
 TEST(FclCa, OrientedNeverReportsContactAfterTouching) {
   run_method(FclMode::oriented, "oriented", [](const ReferenceContact& ref, const ccd::CcdResult& r, double d_toc) {
     // Conservative advancement: it cannot step past a contact, nor stop on a clear miss.
-    if (ref.touches) {
-      EXPECT_TRUE(r.collide) << "missed a contact at t_touch " << ref.t_touch;
+    if (ref.touches()) {
+      EXPECT_TRUE(r.collide) << "missed a contact at t_touch " << ref.touch.t;
       if (r.collide) {
-        EXPECT_LT(r.toc, ref.t_touch);
+        EXPECT_LT(r.toc, ref.touch.t);
         EXPECT_GT(d_toc, 0.0) << "the models touch at FCL's toc";
       }
     }
-    if (ref.min_sampled_distance - ref.sample_motion > kThreshold) {
+    if (ref.misses()) {
       EXPECT_FALSE(r.collide) << "contact on a clear miss";
     }
   });
@@ -184,7 +175,7 @@ TEST(FclCa, ContinuousCollideAnswersAtItsOwnPose) {
 }
 
 TEST(FclCa, OverlapAtTheStartIsContactAtZero) {
-  const ccd::Mesh sphere = baselines::test::icosphere(1.0, 1);
+  const ccd::Mesh sphere = ccd_test::icosphere_mesh(1.0, 1);
   ccd::CcdQuery q;
   q.moving.start.translation = ccd::Vec3(0.5, 0.0, 0.0);
   q.moving.end_translation = ccd::Vec3(3.0, 0.0, 0.0);

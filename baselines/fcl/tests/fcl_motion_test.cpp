@@ -5,21 +5,19 @@
 #include <random>
 
 #include "fcl_motion.h"
+#include "test_support.h"
 
 namespace {
 
-ccd::Vec3 random_unit(std::mt19937& rng) {
-  std::normal_distribution<double> n;
-  return ccd::Vec3(n(rng), n(rng), n(rng)).normalized();
-}
+using ccd_test::random_unit_vector;
 
 ccd::LinearMotion random_motion(std::mt19937& rng, double spin_angle) {
   std::uniform_real_distribution<double> u(-150.0, 150.0), angle(0.0, std::acos(-1.0));
   ccd::LinearMotion m;
-  m.start.rotation = Eigen::AngleAxisd(angle(rng), random_unit(rng)).toRotationMatrix();
+  m.start.rotation = Eigen::AngleAxisd(angle(rng), random_unit_vector(rng)).toRotationMatrix();
   m.start.translation = ccd::Vec3(u(rng), u(rng), u(rng));
   m.end_translation = ccd::Vec3(u(rng), u(rng), u(rng));
-  m.spin_axis = random_unit(rng);
+  m.spin_axis = random_unit_vector(rng);
   m.spin_angle = spin_angle;
   return m;
 }
