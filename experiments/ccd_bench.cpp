@@ -27,7 +27,8 @@ namespace {
 
 constexpr const char* kUsage = R"(usage: ccd-bench [--scenario=NAME] [--frames=PATH] [--models_dir=DIR] [--models=a.obj,...]
                  [--methods=rssca,...] [--reference_dir=DIR] [--out=FILE.csv] [--models_out=FILE.csv]
-                 [--limit=N] [--min_time=S] [--goals] [Google Benchmark flags]
+                 [--limit=N] [--min_time=S] [--threshold=X] [--set=KEY=VALUE]... [--goals]
+                 [Google Benchmark flags]
   --scenario=NAME     the scenario's name in the rows (default shoot)
   --frames=PATH       frames file; '{model}' in it stands for the model's name without extension
                       (default ../shared/bench/frames/shoot-1.json)
@@ -40,6 +41,9 @@ constexpr const char* kUsage = R"(usage: ccd-bench [--scenario=NAME] [--frames=P
   --models_out=FILE   one row per model and method: build time, memory (default: none)
   --limit=N           only the first N frames
   --min_time=S        least time each cell's frames are repeated for (default 1)
+  --threshold=X       contact distance (default: the frames file's); the reference of another
+                      threshold is stored as <model name>-threshold-X.csv
+  --set=KEY=VALUE     a method setting, repeatable (given to every method run)
   --goals             print RSS-CA's speed and memory goals against what was measured
 )";
 
@@ -53,6 +57,8 @@ struct Flags {
   std::string out, models_out;
   long limit = -1;
   double min_time = 1.0;
+  double threshold = -1.0;  // <= 0: the frames file's
+  ccd::MethodSettings settings;
   bool goals = false;
 };
 
@@ -90,6 +96,12 @@ Flags take_flags(int* argc, char** argv) try {
     else if (name == "--models_out") f.models_out = value;
     else if (name == "--limit") f.limit = experiments::positive_count(name, value);
     else if (name == "--min_time") f.min_time = experiments::positive_number(name, value);
+    else if (name == "--threshold") f.threshold = experiments::positive_number(name, value);
+    else if (name == "--set") {
+      const auto kv = value.find('=');
+      if (kv == std::string::npos || kv == 0) usage_error("--set expects KEY=VALUE, got '" + value + "'");
+      f.settings[value.substr(0, kv)] = value.substr(kv + 1);
+    }
     else if (a == "--goals") f.goals = true;
     else argv[kept++] = argv[i];
   }
@@ -109,6 +121,7 @@ struct ModelCase {
   experiments::FramesFile frames;
   std::vector<experiments::ReferenceAnswer> references;
   std::unique_ptr<experiments::ReferenceOracle> oracle;
+  ccd::MethodSettings settings;
 };
 
 // What one (model, method) cell measured.
@@ -151,7 +164,7 @@ void run_cell(benchmark::State& state, Cell* cell) {
   std::unique_ptr<ccd::CcdMethod> method;
   const auto build_start = Clock::now();
   try {
-    method = experiments::find_method(cell->method).make(model.mesh, model.mesh, {});
+    method = experiments::find_method(cell->method).make(model.mesh, model.mesh, model.settings);
   } catch (const ccd::NotApplicable& e) {
     cell->status = "not_applicable";
     cell->note = e.what();
@@ -320,12 +333,18 @@ int main(int argc, char** argv) {
       if (const auto at = frames_path.find("{model}"); at != std::string::npos)
         frames_path.replace(at, 7, stem(name));
       c->frames = experiments::load_frames(frames_path);
+      c->settings = flags.settings;
+      const bool own_threshold = flags.threshold > 0.0 && flags.threshold != c->frames.threshold;
+      if (flags.threshold > 0.0) c->frames.threshold = flags.threshold;
       if (flags.limit > 0 && static_cast<std::size_t>(flags.limit) < c->frames.frames.size())
         c->frames.frames.resize(static_cast<std::size_t>(flags.limit));
       c->oracle = std::make_unique<experiments::ReferenceOracle>(c->mesh, c->mesh);
       // The reference, computed once per frames file and model and stored.
+      std::ostringstream ref_name;
+      ref_name << stem(name);
+      if (own_threshold) ref_name << "-threshold-" << c->frames.threshold;
       const std::filesystem::path ref_path =
-          std::filesystem::path(flags.reference_dir) / stem(frames_path) / (stem(name) + ".csv");
+          std::filesystem::path(flags.reference_dir) / stem(frames_path) / (ref_name.str() + ".csv");
       if (std::filesystem::exists(ref_path)) c->references = experiments::read_references(ref_path.string());
       if (c->references.size() < c->frames.frames.size()) {
         std::cerr << "ccd-bench: computing the reference for " << name << " on " << frames_path << " ("
@@ -334,7 +353,10 @@ int main(int argc, char** argv) {
         for (std::size_t k = 0; k < c->frames.frames.size(); ++k) {
           const ccd::CcdQuery q{c->frames.frames[k].moving, c->frames.frames[k].fixed, c->frames.threshold};
           c->references.push_back(c->oracle->answer(q));
+          if ((k + 1) % 20 == 0 || k + 1 == c->frames.frames.size())
+            std::cerr << "\rccd-bench: reference frame " << k + 1 << "/" << c->frames.frames.size() << std::flush;
         }
+        std::cerr << "\n";
         std::filesystem::create_directories(ref_path.parent_path());
         experiments::write_whole_file(ref_path.string(), experiments::references_csv(c->references));
       }
