@@ -20,3 +20,23 @@ if(CCD_BUILD_BENCHMARKS)
   target_link_libraries(ccd-bench PRIVATE experiments_common benchmark::benchmark)
   set_target_properties(ccd-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endif()
+
+# The stability set (README.md, "Stability"): the case generator, and a ctest that runs it
+# and run_stability.py on every case for RSS-CA.
+add_executable(ccd-stability-gen ccd_stability_gen.cpp stability_cases.cpp)
+target_link_libraries(ccd-stability-gen PRIVATE experiments_common)
+set_target_properties(ccd-stability-gen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+if(CCD_BUILD_TESTS)
+  set(CCD_STABILITY_PYTHON /usr/bin/python3 CACHE FILEPATH "Python (standard library only) for run_stability.py")
+  set(stability_dir ${PROJECT_BINARY_DIR}/stability-test)
+  add_test(NAME stability_generate
+           COMMAND ccd-stability-gen --out ${stability_dir}/cases --reference --quiet)
+  set_tests_properties(stability_generate PROPERTIES FIXTURES_SETUP stability_cases TIMEOUT 300)
+  # RSS-CA fails no stability case, except by a clear refusal of bad input.
+  add_test(NAME stability_rssca
+           COMMAND ${CCD_STABILITY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_stability.py
+                   --build-dir ${PROJECT_BINARY_DIR} --cases ${stability_dir}/cases
+                   --out ${stability_dir}/stability-rssca.csv --methods rssca --check)
+  set_tests_properties(stability_rssca PROPERTIES FIXTURES_REQUIRED stability_cases TIMEOUT 900)
+endif()

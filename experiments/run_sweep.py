@@ -42,7 +42,7 @@ SETTINGS = (
     + [("fast", f"threshold={t}", [f"--threshold={t}"]) for t in THRESHOLDS]
     + [("fcl-oriented", "bv=obbrss", ["--set=bv=obbrss"]), ("fcl-oriented", "bv=rss", ["--set=bv=rss"])]
 )
-SUMMARY_COLUMNS = ["method", "setting", "model", "threshold", "frames", "status", "mean_ms", "worst_ms", "collide",
+SUMMARY_COLUMNS = ["method", "settings", "model", "threshold", "frames", "status", "mean_ms", "worst_ms", "collide",
                    "correct", "missed", "false_contact", "early", "late", "gave_up", "non_conservative",
                    "toc_error_mean", "toc_error_worst", "note"]
 
@@ -52,7 +52,7 @@ def threshold_of(setting):
 
 
 def summarise(method, setting, model, rows):
-    out = {"method": method, "setting": setting, "model": model, "threshold": threshold_of(setting)}
+    out = {"method": method, "settings": setting, "model": model, "threshold": threshold_of(setting)}
     if len(rows) == 1 and rows[0]["frame"] == "-1":
         out.update(frames=0, status=rows[0]["status"], note=rows[0]["note"])
         return out
@@ -108,10 +108,10 @@ def main():
                 name = os.path.basename(model)
                 cell = [r for r in rows if r["model"] == name]
                 summaries.append(summarise(method, setting, name, cell))
-                frames += [dict(r, setting=setting) for r in cell]
+                frames += [dict(r, settings=setting) for r in cell]
     write_atomically(os.path.join(args.out_dir, "sweep.csv"), SUMMARY_COLUMNS, summaries)
     if frames:
-        write_atomically(os.path.join(args.out_dir, "sweep-frames.csv"), ["setting"] + list(frames[0].keys())[:-1],
+        write_atomically(os.path.join(args.out_dir, "sweep-frames.csv"), ["settings"] + list(frames[0].keys())[:-1],
                          frames)
     print(f"run_sweep: {len(summaries)} rows in {time.time() - start:.0f} s", file=sys.stderr)
 

@@ -1,7 +1,13 @@
 // fast-decompose: FAST's offline preprocessing of each model (convex surface
 // decomposition and hull tree), written to the cache FastCa reads; reports the time and
 // the number of convex pieces.
+#include <algorithm>
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -11,10 +17,11 @@
 
 namespace {
 
-constexpr const char* kUsage = R"(usage: fast-decompose [--cache DIR] [--no-normalize] MODEL...
+constexpr const char* kUsage = R"(usage: fast-decompose [--cache DIR] [--csv FILE] [--no-normalize] MODEL...
 Builds the FAST-like baseline's convex decomposition and hull tree of each model and writes
 it to DIR (default $FAST_CACHE_DIR, else results/cache/fast), keyed by the mesh's content.
-Models are normalised as ccd-query does (scenario.md) unless --no-normalize.
+Models are normalised as ccd-query does (scenario.md) unless --no-normalize. --csv writes
+one row per model: model, triangles, status, pieces, decomposition_s, hull_tree_s, note.
 Exit status: 0 done, 2 bad usage or input, 3 some model is not a closed 2-manifold.
 )";
 
@@ -22,6 +29,7 @@ Exit status: 0 done, 2 bad usage or input, 3 some model is not a closed 2-manifo
 
 int main(int argc, char** argv) {
   std::string cache = fast::default_cache_dir();
+  std::string csv_path;
   bool normalize = true;
   std::vector<std::string> models;
   for (int i = 1; i < argc; ++i) {
@@ -30,6 +38,7 @@ int main(int argc, char** argv) {
       std::cout << kUsage;
       return 0;
     } else if (a == "--cache" && i + 1 < argc) cache = argv[++i];
+    else if (a == "--csv" && i + 1 < argc) csv_path = argv[++i];
     else if (a == "--no-normalize") normalize = false;
     else if (!a.empty() && a[0] == '-') {
       std::cerr << "fast-decompose: unknown flag '" << a << "'\n" << kUsage;
@@ -41,6 +50,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   int status = 0;
+  std::ostringstream csv;
+  csv << std::setprecision(10) << "model,triangles,status,pieces,decomposition_s,hull_tree_s,note\n";
   for (const std::string& path : models) {
     try {
       ccd::Mesh mesh = ccd::load_mesh(path);
@@ -52,11 +63,25 @@ int main(int argc, char** argv) {
                 << p.stats.tree_seconds << " s (" << t.node_count() << " nodes, depth " << t.depth() << ", "
                 << t.hull_vertex_count() << " hull vertices, " << t.memory_bytes() << " bytes) -> "
                 << p.stats.cache_file << "\n";
+      csv << mesh.name << ',' << mesh.triangle_count() << ",ok," << p.stats.pieces << ','
+          << p.stats.decomposition_seconds << ',' << p.stats.tree_seconds << ",\n";
     } catch (const ccd::NotApplicable& e) {
       std::cout << path << ": not applicable: " << e.what() << "\n";
+      std::string why = e.what();
+      std::replace(why.begin(), why.end(), ',', ';');
+      csv << std::filesystem::path(path).filename().string() << ",,not_applicable,,,," << why << '\n';
       status = 3;
     } catch (const ccd::InputError& e) {
       std::cerr << "fast-decompose: " << e.what() << "\n";
+      return 2;
+    }
+  }
+  if (!csv_path.empty()) {
+    std::ofstream out(csv_path + ".partial");
+    out << csv.str();
+    out.close();
+    if (!out || std::rename((csv_path + ".partial").c_str(), csv_path.c_str()) != 0) {
+      std::cerr << "fast-decompose: " << csv_path << ": cannot write\n";
       return 2;
     }
   }

@@ -1,0 +1,1 @@
+"""Tables, figures and the paper's numbers from a results folder (see README.md)."""

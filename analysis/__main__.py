@@ -1,0 +1,5 @@
+import sys
+
+from .make_all import main
+
+sys.exit(main())

@@ -1,0 +1,250 @@
+"""The figures, each written as PNG and PDF into results/figures/."""
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from . import tables, thesis  # noqa: E402
+from .load import method_order, model_order  # noqa: E402
+
+COLORS = {"rssca": "#d62728", "fast": "#1f77b4", "fcl-oriented": "#2ca02c", "fcl": "#9467bd"}
+LABELS = {"rssca": "RSS-CA", "fast": "FAST-like", "fcl-oriented": "FCL (oriented CA)", "fcl": "FCL (continuousCollide)"}
+MARKERS = "osD^vP*Xh"
+
+
+def save(fig, out_dir, name):
+    os.makedirs(out_dir, exist_ok=True)
+    paths = []
+    for ext in ("png", "pdf"):
+        p = os.path.join(out_dir, f"{name}.{ext}")
+        fig.savefig(p, dpi=130 if ext == "png" else None, bbox_inches="tight")
+        paths.append(p)
+    plt.close(fig)
+    return paths
+
+
+def frames(runs, model, scenario, out_dir):
+    """Time per query of every frame, one line per method (thesis Figures 4.3 to 4.11)."""
+    cell = runs[(runs["model"] == model) & (runs["frame"] >= 0)]
+    fig, ax = plt.subplots(figsize=(7, 3.2))
+    for me in method_order(cell["method"]):
+        c = cell[cell["method"] == me].sort_values("frame")
+        ax.plot(c["frame"], c["time_us"] / 1000.0, lw=0.9, color=COLORS.get(me), label=LABELS.get(me, me))
+    na = runs[(runs["model"] == model) & (runs["frame"] < 0)]["method"].tolist()
+    ax.set_yscale("log")
+    ax.set_xlabel("frame" if scenario == "shoot" else "step query (all drops in sequence)")
+    ax.set_ylabel("time per query (ms)")
+    title = f"{scenario}: {thesis.pretty(model)} vs {thesis.pretty(model)}"
+    if na:
+        title += "  (not applicable: " + ", ".join(LABELS.get(m, m) for m in na) + ")"
+    ax.set_title(title, fontsize=9)
+    ax.grid(True, which="major", alpha=0.3)
+    ax.legend(fontsize=7, loc="best")
+    return save(fig, out_dir, f"frames-{scenario}-{thesis.pretty(model)}")
+
+
+def pareto(points):
+    """Indices of the points not dominated in (x, y), both lower better."""
+    idx = []
+    for i, (x, y) in enumerate(points):
+        if not any((x2 <= x and y2 <= y) and (x2 < x or y2 < y) for j, (x2, y2) in enumerate(points) if j != i):
+            idx.append(i)
+    return sorted(idx, key=lambda i: points[i][0])
+
+
+def speed_accuracy(shoot, sweep, out_dir):
+    """Mean time per query against the median time-of-contact error, per model; one point per
+    method from shoot.csv, or one curve per method over the settings of sweep-frames.csv when present.
+    The Pareto front (no other point both faster and more accurate) is the dashed line."""
+    data = sweep if sweep is not None else shoot.assign(settings="")
+    models = model_order(data["model"])
+    n = len(models)
+    cols = min(4, n)
+    rows = (n + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(3.2 * cols, 2.8 * rows), squeeze=False)
+    for ax, m in zip(axes.flat, models):
+        pts, labels = [], []
+        for me in method_order(data.loc[data["model"] == m, "method"]):
+            c = data[(data["model"] == m) & (data["method"] == me) & (data["frame"] >= 0)]
+            if c.empty:
+                continue
+            xs, ys = [], []
+            for st, g in c.groupby("settings"):
+                err = g["toc_error"].abs().dropna()
+                if err.empty:
+                    continue
+                x = max(err.median(), 1e-12)
+                y = g["time_us"].mean() / 1000.0
+                share = (g["verdict"] == "correct").mean()
+                xs.append(x)
+                ys.append(y)
+                pts.append((x, y))
+                labels.append(f"{me} {st}")
+                ax.annotate(f"{share:.0%}", (x, y), fontsize=6, xytext=(3, 3), textcoords="offset points")
+            order = np.argsort(xs)
+            ax.plot(np.array(xs)[order], np.array(ys)[order], marker="o", ms=4, lw=1, color=COLORS.get(me),
+                    label=LABELS.get(me, me))
+        front = pareto(pts)
+        if front:
+            ax.plot([pts[i][0] for i in front], [pts[i][1] for i in front], "k--", lw=0.8, alpha=0.7,
+                    label="Pareto front")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_title(thesis.pretty(m), fontsize=9)
+        ax.grid(True, alpha=0.3)
+        ax.tick_params(labelsize=7)
+    for ax in list(axes.flat)[n:]:
+        ax.axis("off")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("mean time per query (ms)", fontsize=8)
+    for ax in axes[-1, :]:
+        ax.set_xlabel(r"median $|t_c - t_{thr}|$", fontsize=8)
+    h, l = axes.flat[0].get_legend_handles_labels()
+    allh = {}
+    for ax in axes.flat:
+        for hh, ll in zip(*ax.get_legend_handles_labels()):
+            allh.setdefault(ll, hh)
+    fig.legend(list(allh.values()), list(allh.keys()), loc="lower center", ncol=len(allh), fontsize=7,
+               bbox_to_anchor=(0.5, -0.04))
+    fig.suptitle("speed against accuracy (labels: share of correct answers)"
+                 + ("" if sweep is not None else "; one point per method: no settings sweep yet"), fontsize=9)
+    fig.tight_layout()
+    return save(fig, out_dir, "speed-accuracy")
+
+
+def settled_stage(runs):
+    """The stage that settled each RSS-CA query: 1 (spheres), 2 (upper bound), 3 (exact)."""
+    r = runs[(runs["method"] == "rssca") & (runs["frame"] >= 0)].copy()
+    r["stage"] = np.where(r["iterations_exact"] > 0, 3, np.where(r["iterations_upper"] > 0, 2, 1))
+    return r
+
+
+def rssca_stages(shoot, drop, out_dir):
+    """Where the work goes in RSS-CA, per model and scenario: the share of queries settled by
+    each stage, the mean iterations in each stage, the mean time of the queries grouped by the
+    stage that settled them (the CSVs hold no per-stage time), and BV and triangle tests."""
+    parts = [settled_stage(shoot).assign(sc="shoot")]
+    if drop is not None:
+        parts.append(settled_stage(drop).assign(sc="drop"))
+    import pandas as pd
+    r = pd.concat(parts)
+    keys = [(sc, m) for sc in ["shoot", "drop"] for m in model_order(r.loc[r["sc"] == sc, "model"])]
+    names = [f"{thesis.pretty(m)}\n({sc})" for sc, m in keys]
+    x = np.arange(len(keys))
+    fig, axes = plt.subplots(2, 2, figsize=(11, 6.5))
+    stc = {1: "#bcbddc", 2: "#9e9ac8", 3: "#54278f"}
+    bottom = np.zeros(len(keys))
+    for st in (1, 2, 3):
+        share = np.array([(r[(r["sc"] == sc) & (r["model"] == m)]["stage"] == st).mean() for sc, m in keys])
+        axes[0, 0].bar(x, share, bottom=bottom, color=stc[st], label=f"stage {st}")
+        bottom += share
+    axes[0, 0].set_ylabel("share of queries settled")
+    axes[0, 0].set_title("stage that settled the query", fontsize=9)
+    w = 0.27
+    for k, (st, col) in enumerate([(1, "iterations_sphere"), (2, "iterations_upper"), (3, "iterations_exact")]):
+        v = [r[(r["sc"] == sc) & (r["model"] == m)][col].mean() for sc, m in keys]
+        axes[0, 1].bar(x + (k - 1) * w, v, w, color=stc[st], label=f"stage {st}")
+    axes[0, 1].set_ylabel("mean iterations per query")
+    axes[0, 1].set_title("CA iterations per stage", fontsize=9)
+    for k, st in enumerate((1, 2, 3)):
+        v = np.nan_to_num([r[(r["sc"] == sc) & (r["model"] == m) & (r["stage"] == st)]["time_us"].mean() / 1000.0
+                           for sc, m in keys])
+        axes[1, 0].bar(x + (k - 1) * w, v, w, color=stc[st], label=f"settled by stage {st}")
+    axes[1, 0].set_yscale("log")
+    axes[1, 0].set_ylabel("mean time per query (ms)")
+    axes[1, 0].set_title("time of the queries each stage settled (no per-stage time is measured)", fontsize=9)
+    for k, (col, lab, c) in enumerate([("bv_tests", "BV tests", "#fd8d3c"), ("tri_tests", "triangle tests", "#31a354")]):
+        v = [r[(r["sc"] == sc) & (r["model"] == m)][col].mean() for sc, m in keys]
+        axes[1, 1].bar(x + (k - 0.5) * 0.4, v, 0.4, color=c, label=lab)
+    axes[1, 1].set_yscale("log")
+    axes[1, 1].set_ylabel("mean tests per query")
+    axes[1, 1].set_title("bounding-volume and triangle tests", fontsize=9)
+    for ax in axes.flat:
+        ax.set_xlim(-0.6, len(keys) - 0.4)
+        ax.set_xticks(x)
+        ax.set_xticklabels(names, fontsize=7)
+        ax.legend(fontsize=7)
+        ax.grid(True, axis="y", alpha=0.3)
+    fig.tight_layout()
+    return save(fig, out_dir, "rssca-stages")
+
+
+def ablation(sweep, out_dir):
+    """RSS-CA's mean time per query under each setting of sweep-frames.csv, per model (None when there is no sweep)."""
+    if sweep is None:
+        print("analysis: note: sweep-frames.csv absent; the ablation and the speed-accuracy curves are not drawn "
+              "(the speed-accuracy figure shows one point per method)")
+        return None
+    r = sweep[(sweep["method"] == "rssca") & (sweep["frame"] >= 0)]
+    if r.empty:
+        print("analysis: note: sweep-frames.csv has no rssca rows; ablation skipped")
+        return None
+    g = r.groupby(["model", "settings"])["time_us"].mean().unstack("model") / 1000.0
+    fig, ax = plt.subplots(figsize=(8, 3.5))
+    g.plot.bar(ax=ax, logy=True)
+    ax.set_ylabel("mean time per query (ms)")
+    ax.set_xlabel("RSS-CA settings ('' = defaults)")
+    ax.grid(True, axis="y", alpha=0.3)
+    fig.tight_layout()
+    return save(fig, out_dir, "ablation")
+
+
+def scaling(shoot, models, scaling_df, out_dir):
+    """Mean time per query and memory against triangles, log-log, one line per method: over the
+    benchmark's models (shoot.csv, models.csv), or over scaling.csv's series when present."""
+    if scaling_df is not None:
+        t = scaling_df.groupby(["method", "triangles"])["mean_ms"].mean().reset_index()
+        t["avg_ms"] = t["mean_ms"]
+        mem = (scaling_df.groupby(["method", "triangles"])["memory_bytes"].first().reset_index()
+               if "memory_bytes" in scaling_df.columns else None)
+        src = "scaling.csv"
+    else:
+        s = tables.cell_summary(shoot)
+        s = s[s["status"] == "ok"].merge(models[["model", "method", "triangles"]], on=["model", "method"])
+        t = s[["method", "triangles", "avg_ms", "model"]]
+        mem = models[models["status"] == "ok"][["method", "triangles", "memory_bytes"]]
+        src = "the benchmark's models (shoot.csv, models.csv)"
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
+    for me in method_order(t["method"]):
+        c = t[t["method"] == me].sort_values("triangles")
+        ls = "--" if me == "fcl" else "-"  # FCL's two methods hold the same model: dashed over solid
+        axes[0].plot(c["triangles"], c["avg_ms"], ls, marker="o", ms=4, color=COLORS.get(me), label=LABELS.get(me, me))
+        if mem is not None:
+            c = mem[mem["method"] == me].sort_values("triangles")
+            axes[1].plot(c["triangles"], c["memory_bytes"] / 1e6, ls, marker="o", ms=4, color=COLORS.get(me),
+                         label=LABELS.get(me, me))
+    for ax, yl in zip(axes, ["mean time per query (ms)", "memory (MB)"]):
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("triangles per model")
+        ax.set_ylabel(yl)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.suptitle(f"scaling over {src}", fontsize=9)
+    fig.tight_layout()
+    return save(fig, out_dir, "scaling")
+
+
+def write_all(res, out_dir, models_dir=None, shoot_frames=None):
+    made = []
+    for m in model_order(res.shoot["model"]):
+        made += frames(res.shoot, m, "shoot", out_dir)
+    if res.drop is not None:
+        for m in model_order(res.drop["model"]):
+            made += frames(res.drop, m, "drop", out_dir)
+    else:
+        print("analysis: note: drop.csv absent; drop figures skipped")
+    made += speed_accuracy(res.shoot, res.sweep, out_dir)
+    made += rssca_stages(res.shoot, res.drop, out_dir)
+    made += ablation(res.sweep, out_dir) or []
+    if res.scaling is None:
+        print("analysis: note: scaling.csv absent; the scaling figure uses the benchmark's models")
+    made += scaling(res.shoot, res.models, res.scaling, out_dir)
+    if models_dir:
+        from . import query_picture
+        p = query_picture.draw(res, models_dir, shoot_frames, out_dir)
+        made += p or []
+    return made

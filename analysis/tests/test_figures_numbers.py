@@ -1,0 +1,77 @@
+"""Every figure file is written and non-empty; numbers.tex holds the hand-computed values and
+defines every macro the paper uses."""
+import json
+import os
+import re
+
+from analysis import figures, numbers
+
+HERE = os.path.dirname(__file__)
+PAPER = os.path.join(HERE, "..", "..", "paper", "paper.tex")
+
+TETRA = """v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"""
+
+
+def frames_file(path, n=3):
+    f = {"fixed": {"q": [1, 0, 0, 0], "p": [0, 0, 0]},
+         "start": {"q": [1, 0, 0, 0], "p": [-150, 0, 0]}, "end": {"q": [1, 0, 0, 0], "p": [150, 0, 0]},
+         "spin_axis": [0, 0, 1], "spin_angle": 0.785398}
+    with open(path, "w") as fh:
+        json.dump({"scenario": "shoot", "frames": [f] * n}, fh)
+
+
+def test_every_figure_written(res, tmp_path):
+    models = tmp_path / "models"
+    models.mkdir()
+    (models / "golf.obj").write_text(TETRA)
+    frames_file(tmp_path / "shoot-1.json")
+    out = tmp_path / "figures"
+    made = figures.write_all(res, str(out), str(models), str(tmp_path / "shoot-1.json"))
+    names = {os.path.basename(p) for p in made}
+    for n in ["frames-shoot-golf", "frames-shoot-teapot", "frames-drop-golf", "speed-accuracy", "rssca-stages",
+              "scaling", "query-golf"]:
+        for ext in ("png", "pdf"):
+            assert f"{n}.{ext}" in names
+    assert "ablation.png" not in names          # no sweep-frames.csv: skipped
+    for p in made:
+        assert os.path.getsize(p) > 1000, p
+
+
+def test_settled_stage(res):
+    s = figures.settled_stage(res.shoot)
+    # golf: exact, exact, spheres only; teapot: exact, spheres only
+    assert list(s["stage"]) == [3, 3, 1, 3, 1]
+
+
+def test_pareto():
+    assert figures.pareto([(1, 5), (2, 2), (3, 3), (0.5, 9)]) == [3, 0, 1]
+
+
+def test_numbers(res, tmp_path):
+    path = tmp_path / "paper" / "numbers.tex"
+    numbers.write(res, str(path), res.dir)
+    tex = path.read_text()
+    want = {"SpeedupFastGolf": "0.500", "MemRatioFastGolf": "3.00", "SpeedupFclGolf": "100",
+            "ShootAvgMsRsscaGolf": "2.00", "ShootWorstMsFclGolf": "300", "NFastFaster": "1", "NFastModels": "1",
+            "TotalRsscaCorrect": "5", "TotalRsscaFrames": "5", "TotalFclMissed": "1", "TotalFclContacts": "2",
+            "TotalFclMissedPct": "50", "ShootStageOnePct": "40", "ShootStageThreePct": "60",
+            "DropSpeedupFastGolf": "4.00", "ThesisSpeedupFastGolf": "2.49", "MachineCores": "4",
+            "MachineMemoryGB": "8.00", "MemMBFastTeapot": "n/a", "ShootAvgMsRsscaTorusknot": "n/a"}
+    for k, v in want.items():
+        assert f"\\newcommand{{\\{k}}}{{{v}}}" in tex, k
+    assert "\\havepiecestrue" in tex and "\\havesweepfalse" in tex
+    names = re.findall(r"\\newcommand\{\\([A-Za-z]+)\}", tex)
+    assert len(names) == len(set(names))
+
+
+def test_paper_uses_only_defined_macros(res, tmp_path):
+    path = tmp_path / "numbers.tex"
+    numbers.write(res, str(path), res.dir)
+    defined = set(re.findall(r"\\newcommand\{\\([A-Za-z]+)\}", path.read_text()))
+    defined |= {m for m in re.findall(r"\\newif\\if([a-z]+)", path.read_text())}
+    paper = open(PAPER).read()
+    body = paper[paper.index(r"\begin{document}"):]
+    used = set(re.findall(r"\\([A-Z][A-Za-z]+)", body))
+    latex = {"IfFileExists"}  # LaTeX's own
+    missing = sorted(used - defined - latex)
+    assert not missing, missing

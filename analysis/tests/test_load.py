@@ -1,0 +1,73 @@
+"""A missing or malformed results file gives a clear error naming it."""
+import os
+
+import pytest
+
+from analysis.load import Results, ResultsError
+from analysis.make_all import main
+
+
+def test_reads_fixture(res):
+    assert len(res.shoot) == 12 and res.drop is not None and res.sweep is None
+
+
+@pytest.mark.parametrize("name", ["shoot.csv", "models.csv", "machine.json"])
+def test_missing_file(results_dir, name):
+    os.remove(os.path.join(results_dir, name))
+    with pytest.raises(ResultsError, match=name + ": missing"):
+        Results(results_dir)
+
+
+def test_missing_optional_file_is_a_note(results_dir, capsys):
+    os.remove(os.path.join(results_dir, "drop.csv"))
+    r = Results(results_dir)
+    assert r.drop is None
+    assert "drop.csv not present" in capsys.readouterr().out
+
+
+def _rewrite(path, old, new):
+    with open(path) as f:
+        s = f.read()
+    assert old in s
+    with open(path, "w") as f:
+        f.write(s.replace(old, new, 1))
+
+
+def test_wrong_columns(results_dir):
+    p = os.path.join(results_dir, "shoot.csv")
+    _rewrite(p, "time_us,", "time_ms,")
+    with pytest.raises(ResultsError, match=r"shoot\.csv: columns"):
+        Results(results_dir)
+
+
+def test_not_a_number(results_dir):
+    p = os.path.join(results_dir, "drop.csv")
+    _rewrite(p, ",1,1,10,ok,correct", ",fast,1,10,ok,correct")
+    with pytest.raises(ResultsError, match=r"drop\.csv: line 2: column time_us: 'fast' is not a number"):
+        Results(results_dir)
+
+
+def test_unknown_verdict(results_dir):
+    _rewrite(os.path.join(results_dir, "shoot.csv"), "ok,late", "ok,tardy")
+    with pytest.raises(ResultsError, match=r"shoot\.csv: line \d+: unknown verdict 'tardy'"):
+        Results(results_dir)
+
+
+def test_bad_json(results_dir):
+    with open(os.path.join(results_dir, "machine.json"), "w") as f:
+        f.write("{not json")
+    with pytest.raises(ResultsError, match=r"machine\.json: not valid JSON"):
+        Results(results_dir)
+
+
+def test_empty_csv(results_dir):
+    open(os.path.join(results_dir, "models.csv"), "w").close()
+    with pytest.raises(ResultsError, match=r"models\.csv: cannot be read"):
+        Results(results_dir)
+
+
+def test_cli_exit_status(results_dir, tmp_path, capsys):
+    os.remove(os.path.join(results_dir, "shoot.csv"))
+    assert main(["--results", results_dir, "--numbers", str(tmp_path / "n.tex"), "--no-figures"]) == 2
+    err = capsys.readouterr().err
+    assert "shoot.csv: missing" in err and results_dir in err
