@@ -59,7 +59,13 @@ def speed_accuracy(shoot, sweep, out_dir):
     """Mean time per query against the median time-of-contact error, per model; one point per
     method from shoot.csv, or one curve per method over the settings of sweep-frames.csv when present.
     The Pareto front (no other point both faster and more accurate) is the dashed line."""
-    data = sweep if sweep is not None else shoot.assign(settings="")
+    if sweep is not None:
+        # The accuracy knobs only: thresholds (RSS-CA, FAST-like) and FCL's bounding volume;
+        # the other settings are the ablation's.
+        knob = sweep["settings"].str.startswith("threshold=") | sweep["settings"].str.startswith("bv=")
+        data = sweep[knob]
+    else:
+        data = shoot.assign(settings="")
     models = model_order(data["model"])
     n = len(models)
     cols = min(4, n)
@@ -182,47 +188,60 @@ def ablation(sweep, out_dir):
     if r.empty:
         print("analysis: note: sweep-frames.csv has no rssca rows; ablation skipped")
         return None
+    # One technique off or retuned at a time, against the defaults (threshold 1e-3).
+    r = r[~r["settings"].str.startswith("threshold=") | (r["settings"] == "threshold=1e-3")]
+    r = r.assign(settings=r["settings"].replace({"threshold=1e-3": "defaults"}))
     g = r.groupby(["model", "settings"])["time_us"].mean().unstack("model") / 1000.0
-    fig, ax = plt.subplots(figsize=(8, 3.5))
+    g = g.loc[["defaults"] + sorted(i for i in g.index if i != "defaults")]
+    fig, ax = plt.subplots(figsize=(8, 4.5))
     g.plot.bar(ax=ax, logy=True)
     ax.set_ylabel("mean time per query (ms)")
-    ax.set_xlabel("RSS-CA settings ('' = defaults)")
+    ax.set_xlabel("RSS-CA with one technique off or retuned (defaults: all on, threshold 1e-3)")
     ax.grid(True, axis="y", alpha=0.3)
     fig.tight_layout()
     return save(fig, out_dir, "ablation")
 
 
 def scaling(shoot, models, scaling_df, out_dir):
-    """Mean time per query and memory against triangles, log-log, one line per method: over the
-    benchmark's models (shoot.csv, models.csv), or over scaling.csv's series when present."""
+    """Mean time per query and memory against triangles, log-log, one line per method and model
+    family: over scaling.csv's families when present, else over the benchmark's models
+    (shoot.csv, models.csv) as one family."""
     if scaling_df is not None:
-        t = scaling_df.groupby(["method", "triangles"])["mean_ms"].mean().reset_index()
+        t = scaling_df[scaling_df["mean_ms"].notna()].copy()
+        if "family" not in t.columns:
+            t["family"] = ""
         t["avg_ms"] = t["mean_ms"]
-        mem = (scaling_df.groupby(["method", "triangles"])["memory_bytes"].first().reset_index()
-               if "memory_bytes" in scaling_df.columns else None)
+        mem = t if "memory_bytes" in t.columns else None
         src = "scaling.csv"
     else:
         s = tables.cell_summary(shoot)
         s = s[s["status"] == "ok"].merge(models[["model", "method", "triangles"]], on=["model", "method"])
-        t = s[["method", "triangles", "avg_ms", "model"]]
-        mem = models[models["status"] == "ok"][["method", "triangles", "memory_bytes"]]
+        t = s[["method", "triangles", "avg_ms", "model"]].assign(family="")
+        mem = models[models["status"] == "ok"][["method", "triangles", "memory_bytes"]].assign(family="")
         src = "the benchmark's models (shoot.csv, models.csv)"
+    families = sorted(t["family"].unique())
+    styles = dict(zip(families, ["-", "--", ":", "-."]))
+    markers = dict(zip(families, ["o", "s", "^", "d"]))
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
     for me in method_order(t["method"]):
-        c = t[t["method"] == me].sort_values("triangles")
-        ls = "--" if me == "fcl" else "-"  # FCL's two methods hold the same model: dashed over solid
-        axes[0].plot(c["triangles"], c["avg_ms"], ls, marker="o", ms=4, color=COLORS.get(me), label=LABELS.get(me, me))
-        if mem is not None:
-            c = mem[mem["method"] == me].sort_values("triangles")
-            axes[1].plot(c["triangles"], c["memory_bytes"] / 1e6, ls, marker="o", ms=4, color=COLORS.get(me),
-                         label=LABELS.get(me, me))
+        for fam in families:
+            label = LABELS.get(me, me) + (f" ({fam})" if fam else "")
+            c = t[(t["method"] == me) & (t["family"] == fam)].sort_values("triangles")
+            if not c.empty:
+                axes[0].plot(c["triangles"], c["avg_ms"], styles[fam], marker=markers[fam], ms=4, color=COLORS.get(me),
+                             label=label)
+            if mem is not None:
+                c = mem[(mem["method"] == me) & (mem["family"] == fam)].sort_values("triangles")
+                if not c.empty:
+                    axes[1].plot(c["triangles"], c["memory_bytes"].astype(float) / 1e6, styles[fam], marker=markers[fam],
+                                 ms=4, color=COLORS.get(me), label=label)
     for ax, yl in zip(axes, ["mean time per query (ms)", "memory (MB)"]):
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("triangles per model")
         ax.set_ylabel(yl)
         ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=7)
+        ax.legend(fontsize=6)
     fig.suptitle(f"scaling over {src}", fontsize=9)
     fig.tight_layout()
     return save(fig, out_dir, "scaling")

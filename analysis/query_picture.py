@@ -1,6 +1,6 @@
 """A picture of one shoot query, as the thesis draws its scenario (Figure 4.3's insets): the
 fixed model (yellow), the moving one at the start (red), the end (blue) and the time of
-contact RSS-CA reported (green), the contact triangle pair marked (black). Rendered offline
+contact RSS-CA reported (green), the contact triangle pair marked (black, edged magenta). Rendered offline
 with matplotlib's 3D axes from the model file (own reader, scenario.md's normalisation) and
 the frames file; the triangle indices and t_c come from shoot.csv."""
 import json
@@ -197,7 +197,7 @@ def draw(res, models_dir, frames_path, out_dir, max_tris=12000):
     view_perpendicular(ax2, np.cross(cb[1] - cb[0], cb[2] - cb[0]))
     ax2.set_box_aspect(None, zoom=1.3)
     ax2.set_xlim(p[0] - rad, p[0] + rad); ax2.set_ylim(p[1] - rad, p[1] + rad); ax2.set_zlim(p[2] - rad, p[2] + rad)
-    ax2.set_title(f"close-up at t_c: contact triangles {ta} (moving) and {tb} (fixed) in black,\n"
+    ax2.set_title(f"close-up at t_c: contact triangles {ta} (moving) and {tb} (fixed) in black, edged magenta,\n"
                   f"distance {row['distance']:.2e} (threshold 1e-3)", fontsize=8)
     ax2.set_axis_off()
     fig.tight_layout()
