@@ -180,7 +180,7 @@ def draw(res, models_dir, frames_path, out_dir, max_tris=12000):
     view_perpendicular(ax, path[1] - path[0])
     ax.set_box_aspect(None, zoom=1.5)
     ax.set_title(f"{thesis.pretty(model)}, shoot-1 frame {int(row['frame'])}: fixed (yellow), moving at t=0 (red),\n"
-                 f"t=1 (blue) and RSS-CA's t_c={tc:.4f} (green)" + (f"; every {stride}th triangle" if stride > 1 else ""),
+                 f"t=1 (blue) and RSS-CA's t_c={tc:.4f} (green)" + (f"; 1 triangle in {stride} drawn" if stride > 1 else ""),
                  fontsize=8)
     ax.set_axis_off()
     # close-up: the triangles near the contact, both models at t_c

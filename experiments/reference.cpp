@@ -148,8 +148,10 @@ Verdict classify(const ReferenceAnswer& reference, const ccd::CcdResult& result,
   if (!result.collide) return reference.t_thr >= 0.0 ? Verdict::missed : Verdict::correct;
   if (reference.t_thr < 0.0) return distance_at_toc > threshold ? Verdict::false_contact : Verdict::correct;
   // After touching is late whatever the distance there; before it, the reference distance
-  // at the reported time decides.
-  if (reference.t_touch >= 0.0 && result.toc >= reference.t_touch) return Verdict::late;
+  // at the reported time decides. Models that touch at t = 0 have no earlier time: the
+  // answer t = 0 is the one the method must give (issue "RSS-CA": contact at time 0).
+  const bool touching_from_start = reference.t_touch == 0.0 && result.toc == 0.0;
+  if (reference.t_touch >= 0.0 && result.toc >= reference.t_touch && !touching_from_start) return Verdict::late;
   return distance_at_toc > threshold ? Verdict::early : Verdict::correct;
 }
 
