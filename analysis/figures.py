@@ -20,7 +20,9 @@ def save(fig, out_dir, name):
     paths = []
     for ext in ("png", "pdf"):
         p = os.path.join(out_dir, f"{name}.{ext}")
-        fig.savefig(p, dpi=130 if ext == "png" else None, bbox_inches="tight")
+        # No creation date in the files: the same results give the same bytes.
+        metadata = {"CreationDate": None} if ext == "pdf" else {"Software": None}
+        fig.savefig(p, dpi=130 if ext == "png" else None, bbox_inches="tight", metadata=metadata)
         paths.append(p)
     plt.close(fig)
     return paths
