@@ -5,14 +5,10 @@
 #include <numeric>
 
 #include "ccd/bvh.h"
+#include "round_up.h"
 
 namespace ccd {
 namespace {
-
-float round_up(double x) {
-  const float f = static_cast<float>(x);
-  return static_cast<double>(f) >= x ? f : std::nextafter(f, INFINITY);
-}
 
 // Ritter's bounding sphere: not minimal, within a few percent of it.
 void bounding_sphere(const std::vector<Vec3>& points, Vec3* center, double* radius) {

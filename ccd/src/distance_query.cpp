@@ -5,6 +5,7 @@
 
 #include "ccd/distance_query.h"
 #include "ccd/triangle_distance.h"
+#include "round_up.h"
 
 namespace ccd {
 namespace {
@@ -201,11 +202,6 @@ class Traversal {
       result_.point_b = c.point_b;
     }
     push(sa, sb, FrontNode::kTrianglePair, 0, c, radius_a);
-  }
-
-  static float round_up(double x) {
-    const float f = static_cast<float>(x);
-    return static_cast<double>(f) >= x ? f : std::nextafter(f, INFINITY);
   }
 
   // Centroid and the farthest vertex from it.
