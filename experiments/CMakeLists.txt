@@ -1,5 +1,5 @@
 # The scenarios' shared pieces: frames files and the registry of methods.
-add_library(experiments_common command_line.cpp frames.cpp method_registry.cpp output_file.cpp reference.cpp drop_scenario.cpp)
+add_library(experiments_common command_line.cpp frames.cpp method_registry.cpp model_pair.cpp output_file.cpp reference.cpp drop_scenario.cpp)
 target_include_directories(experiments_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(experiments_common PUBLIC ccd PRIVATE nlohmann_json::nlohmann_json baselines_fcl baselines_fast)
 

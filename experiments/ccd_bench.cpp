@@ -20,6 +20,7 @@
 #include "command_line.h"
 #include "frames.h"
 #include "method_registry.h"
+#include "model_pair.h"
 #include "output_file.h"
 #include "reference.h"
 
@@ -204,7 +205,12 @@ void run_cell(benchmark::State& state, Cell* cell) {
   state.counters["memory_B"] = static_cast<double>(cell->memory);
 }
 
-const char* status_name(ccd::QueryStatus s) { return s == ccd::QueryStatus::ok ? "ok" : "iteration_limit"; }
+
+// Free text in a CSV field: the suite's CSVs quote nothing, so commas become semicolons.
+std::string csv_text(std::string text) {
+  std::replace(text.begin(), text.end(), ',', ';');
+  return text;
+}
 
 // Each answer against the reference, with the reference's own distance at the reported time.
 void classify_cell(Cell& cell) {
@@ -230,9 +236,7 @@ std::string frame_rows(const std::string& scenario, const std::vector<Cell>& cel
     const ModelCase& model = *cell.model;
     const std::string head = scenario + "," + model.mesh.name + "," + cell.method + ",";
     if (cell.status != "ok") {
-      std::string note = cell.note;
-      std::replace(note.begin(), note.end(), ',', ';');
-      csv << head << "-1,,,,,,,,,,,,,,0," << cell.status << "," << cell.status << ",,,,," << note << "\n";
+      csv << head << "-1,,,,,,,,,,,,,,0," << cell.status << "," << cell.status << ",,,,," << csv_text(cell.note) << "\n";
       continue;
     }
     for (std::size_t k = 0; k < cell.results.size(); ++k) {
@@ -245,7 +249,7 @@ std::string frame_rows(const std::string& scenario, const std::vector<Cell>& cel
       csv << head << k << ',' << (r.collide ? 1 : 0) << ',' << r.toc << ',' << r.tri_moving << ',' << r.tri_fixed << ','
           << r.distance << ',' << s.total_iterations() << ',' << s.iterations[0] << ',' << s.iterations[1] << ','
           << s.iterations[2] << ',' << s.bv_tests << ',' << s.tri_tests << ',' << cell.median_us(k) << ',' << t.front()
-          << ',' << t.size() << ',' << status_name(r.status) << ',' << experiments::verdict_name(v) << ',';
+          << ',' << t.size() << ',' << ccd::query_status_name(r.status) << ',' << experiments::verdict_name(v) << ',';
       if (r.collide && ref.t_thr >= 0.0) csv << r.toc - ref.t_thr;
       csv << ',' << ref_distance << ',' << ref.t_thr << ',' << ref.t_touch << ",\n";
     }
@@ -257,13 +261,11 @@ std::string model_rows(const std::vector<Cell>& cells) {
   std::ostringstream csv;
   csv << std::setprecision(10) << "model,method,triangles,status,build_ms,memory_bytes,bytes_per_triangle,note\n";
   for (const Cell& c : cells) {
-    std::string note = c.note;
-    std::replace(note.begin(), note.end(), ',', ';');
     const std::size_t n = c.model->mesh.triangle_count();
     csv << c.model->mesh.name << ',' << c.method << ',' << n << ',' << c.status << ',';
     if (c.status == "ok") csv << c.build_ms << ',' << c.memory << ',' << static_cast<double>(c.memory) / n;
     else csv << ",,";
-    csv << ',' << note << '\n';
+    csv << ',' << csv_text(c.note) << '\n';
   }
   return csv.str();
 }
@@ -327,8 +329,7 @@ int main(int argc, char** argv) {
     for (const std::string& m : flags.methods) experiments::find_method(m);
     for (const std::string& name : flags.models) {
       auto c = std::make_unique<ModelCase>();
-      c->mesh = ccd::load_mesh(flags.models_dir + "/" + name);
-      ccd::normalize_mesh(c->mesh);
+      c->mesh = experiments::load_model(flags.models_dir + "/" + name, true);
       std::string frames_path = flags.frames;
       if (const auto at = frames_path.find("{model}"); at != std::string::npos)
         frames_path.replace(at, 7, stem(name));
@@ -349,14 +350,8 @@ int main(int argc, char** argv) {
       if (c->references.size() < c->frames.frames.size()) {
         std::cerr << "ccd-bench: computing the reference for " << name << " on " << frames_path << " ("
                   << c->frames.frames.size() << " frames) into " << ref_path.string() << "\n";
-        c->references.clear();
-        for (std::size_t k = 0; k < c->frames.frames.size(); ++k) {
-          const ccd::CcdQuery q{c->frames.frames[k].moving, c->frames.frames[k].fixed, c->frames.threshold};
-          c->references.push_back(c->oracle->answer(q));
-          if ((k + 1) % 20 == 0 || k + 1 == c->frames.frames.size())
-            std::cerr << "\rccd-bench: reference frame " << k + 1 << "/" << c->frames.frames.size() << std::flush;
-        }
-        std::cerr << "\n";
+        c->references = experiments::reference_answers(*c->oracle, c->frames.frames, c->frames.frames.size(),
+                                                       c->frames.threshold, 1e-9, "ccd-bench: " + name);
         std::filesystem::create_directories(ref_path.parent_path());
         experiments::write_whole_file(ref_path.string(), experiments::references_csv(c->references));
       }

@@ -7,6 +7,7 @@
 #include "ccd/mesh.h"
 #include "command_line.h"
 #include "drop_scenario.h"
+#include "model_pair.h"
 #include "output_file.h"
 
 namespace {
@@ -66,8 +67,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    ccd::Mesh mesh = ccd::load_mesh(model);
-    ccd::normalize_mesh(mesh);
+    const ccd::Mesh mesh = experiments::load_model(model, true);
     experiments::write_whole_file(out, experiments::simulate_drops(mesh, settings, show_progress));
     if (!g_quiet) std::cerr << "\n";
   } catch (const std::exception& e) {

@@ -13,6 +13,7 @@
 #include "command_line.h"
 #include "frames.h"
 #include "method_registry.h"
+#include "model_pair.h"
 #include "output_file.h"
 
 namespace {
@@ -91,13 +92,6 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-ccd::Mesh load(const std::string& path, bool normalize) {
-  ccd::Mesh mesh = ccd::load_mesh(path);
-  if (normalize) ccd::normalize_mesh(mesh);
-  return mesh;
-}
-
-std::string status_name(ccd::QueryStatus s) { return s == ccd::QueryStatus::ok ? "ok" : "iteration_limit"; }
 
 }  // namespace
 
@@ -106,10 +100,9 @@ int main(int argc, char** argv) {
   try {
     const experiments::MethodEntry& entry = experiments::find_method(o.method);
     const experiments::FramesFile frames = experiments::load_frames(o.frames);
-    const ccd::Mesh moving = load(o.moving, o.normalize);
-    const bool same = o.fixed.empty() || o.fixed == o.moving;
-    const ccd::Mesh fixed_storage = same ? ccd::Mesh() : load(o.fixed, o.normalize);
-    const ccd::Mesh& fixed = same ? moving : fixed_storage;
+    const experiments::ModelPair models(o.moving, o.fixed, o.normalize);
+    const ccd::Mesh& moving = models.moving();
+    const ccd::Mesh& fixed = models.fixed();
     const double threshold = o.threshold > 0.0 ? o.threshold : frames.threshold;
 
     using Clock = std::chrono::steady_clock;
@@ -152,7 +145,7 @@ int main(int argc, char** argv) {
           << r.distance << ',' << r.point_moving.x() << ',' << r.point_moving.y() << ',' << r.point_moving.z() << ','
           << r.point_fixed.x() << ',' << r.point_fixed.y() << ',' << r.point_fixed.z() << ',' << s.total_iterations()
           << ',' << s.iterations[0] << ',' << s.iterations[1] << ',' << s.iterations[2] << ',' << s.bv_tests << ','
-          << s.tri_tests << ',' << us << ',' << status_name(r.status) << '\n';
+          << s.tri_tests << ',' << us << ',' << ccd::query_status_name(r.status) << '\n';
       if (!o.quiet && ((k + 1) % 20 == 0 || k + 1 == count))
         std::cerr << "\rccd-query: " << o.method << " frame " << (k + 1) << "/" << count << ", "
                   << std::fixed << std::setprecision(1)

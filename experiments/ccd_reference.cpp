@@ -3,16 +3,13 @@
 //
 //   ccd-reference --moving A.obj [--fixed B.obj] --frames FILE.json --csv OUT.csv
 //                 [--threshold X] [--resolution R] [--no-normalize] [--limit N] [--quiet]
-#include <chrono>
-#include <cstdio>
-#include <fstream>
-#include <iomanip>
+#include <algorithm>
 #include <iostream>
-#include <sstream>
 
 #include "ccd/mesh.h"
 #include "command_line.h"
 #include "frames.h"
+#include "model_pair.h"
 #include "output_file.h"
 #include "reference.h"
 
@@ -70,30 +67,15 @@ int main(int argc, char** argv) {
     usage_error("--moving, --frames and --csv are required");
   try {
     const experiments::FramesFile frames = experiments::load_frames(frames_path);
-    auto load = [&](const std::string& path) {
-      ccd::Mesh m = ccd::load_mesh(path);
-      if (normalize) ccd::normalize_mesh(m);
-      return m;
-    };
-    const ccd::Mesh moving = load(moving_path);
-    const bool same = fixed_path.empty() || fixed_path == moving_path;
-    const ccd::Mesh fixed_storage = same ? ccd::Mesh() : load(fixed_path);
-    const ccd::Mesh& fixed = same ? moving : fixed_storage;
+    const experiments::ModelPair models(moving_path, fixed_path, normalize);
+    const ccd::Mesh& moving = models.moving();
+    const ccd::Mesh& fixed = models.fixed();
     if (threshold <= 0.0) threshold = frames.threshold;
 
     experiments::ReferenceOracle oracle(moving, fixed);
     const std::size_t count = limit > 0 ? std::min<std::size_t>(frames.frames.size(), limit) : frames.frames.size();
-    std::vector<experiments::ReferenceAnswer> answers;
-    const auto start = std::chrono::steady_clock::now();
-    for (std::size_t k = 0; k < count; ++k) {
-      const ccd::CcdQuery query{frames.frames[k].moving, frames.frames[k].fixed, threshold};
-      answers.push_back(oracle.answer(query, resolution));
-      if (!quiet)
-        std::cerr << "\rccd-reference: " << moving.name << " frame " << (k + 1) << "/" << count << ", " << std::fixed
-                  << std::setprecision(1) << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
-                  << " s" << std::setprecision(17) << std::defaultfloat << std::flush;
-    }
-    if (!quiet) std::cerr << "\n";
+    const auto answers = experiments::reference_answers(oracle, frames.frames, count, threshold, resolution,
+                                                        quiet ? "" : "ccd-reference: " + moving.name);
     experiments::write_whole_file(csv_path, experiments::references_csv(answers));
   } catch (const std::exception& e) {
     std::cerr << "ccd-reference: " << e.what() << "\n";

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <iostream>
 #include <iomanip>
 #include <sstream>
 #include <cmath>
@@ -11,6 +12,7 @@
 
 #include "ccd/mesh.h"
 #include "fcl_distance_oracle.h"
+#include "frames.h"
 
 namespace experiments {
 
@@ -108,6 +110,22 @@ ReferenceAnswer ReferenceOracle::answer(const ccd::CcdQuery& query, double resol
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
+}
+
+std::vector<ReferenceAnswer> reference_answers(ReferenceOracle& oracle, const std::vector<Frame>& frames,
+                                               std::size_t count, double threshold, double resolution,
+                                               const std::string& progress) {
+  std::vector<ReferenceAnswer> answers;
+  const auto start = std::chrono::steady_clock::now();
+  for (std::size_t k = 0; k < count; ++k) {
+    answers.push_back(oracle.answer(ccd::CcdQuery{frames[k].moving, frames[k].fixed, threshold}, resolution));
+    if (!progress.empty() && ((k + 1) % 20 == 0 || k + 1 == count))
+      std::cerr << "\r" << progress << " reference frame " << k + 1 << "/" << count << ", " << std::fixed
+                << std::setprecision(1) << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
+                << " s" << std::defaultfloat << std::flush;
+  }
+  if (!progress.empty()) std::cerr << "\n";
+  return answers;
 }
 
 std::string references_csv(const std::vector<ReferenceAnswer>& answers) {

@@ -9,6 +9,7 @@
 
 #include "ccd/mesh.h"
 #include "ccd/method.h"
+#include "frames.h"
 
 namespace baselines {
 class FclDistanceOracle;
@@ -48,6 +49,12 @@ class ReferenceOracle {
   std::unique_ptr<baselines::FclDistanceOracle> fcl_;
   double moving_radius_;  // max |x| of the moving model's vertices from its origin
 };
+
+// The reference answers of the first `count` frames, in order. With a non-empty
+// `progress` label, a progress line (frames done, seconds so far) goes to standard error.
+std::vector<ReferenceAnswer> reference_answers(ReferenceOracle& oracle, const std::vector<Frame>& frames,
+                                               std::size_t count, double threshold, double resolution = 1e-9,
+                                               const std::string& progress = "");
 
 // The CSV that ccd-reference writes and the drivers read: one row per frame, in order
 // (frame, t_thr, t_touch, uncertain_intervals, distance_calls, seconds).

@@ -37,6 +37,9 @@ enum class QueryStatus {
   iteration_limit,  // the method gave up; `collide` and `toc` are not an answer
 };
 
+// The status as the CSVs write it.
+inline const char* query_status_name(QueryStatus s) { return s == QueryStatus::ok ? "ok" : "iteration_limit"; }
+
 struct CcdResult {
   bool collide = false;
   double toc = 1.0;       // time of contact in [0, 1]; 1 when there is no contact
