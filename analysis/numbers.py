@@ -30,12 +30,8 @@ def num(x, kind="g"):
     if kind == "e":
         return f"{x:.1e}".replace("e-0", "e-").replace("e-", r"\times 10^{-") + "}" if x else "0"
     ax = abs(x)
-    if ax >= 100:
-        return f"{x:.0f}"
-    if ax >= 10:
-        return f"{x:.1f}"
     if ax >= 1:
-        return f"{x:.2f}"
+        return tables.three_significant(x)
     if ax >= 0.01:
         return f"{x:.3f}"
     return f"{x:.2g}"

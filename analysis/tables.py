@@ -117,30 +117,23 @@ def table_claims(shoot, models, drop=None):
     mem = models.set_index(["model", "method"])["memory_bytes"]
     memget = lambda m, me: mem.get((m, me), np.nan)
     rows = []
-    for m in model_order(s["model"]):
-        th = thesis.SHOOT.get(m)
-        r = dict(scenario="shoot", model=m)
-        r["thesis_speedup_fast"] = th["fast_avg"] / th["rssca_avg"] if th else np.nan
-        r["speedup_fast"] = ratio(get(s, m, "fast", "avg_ms"), get(s, m, "rssca", "avg_ms"))
-        r["thesis_worst_fast"] = th["fast_worst"] / th["rssca_worst"] if th else np.nan
-        r["worst_fast"] = ratio(get(s, m, "fast", "worst_ms"), get(s, m, "rssca", "worst_ms"))
-        r["thesis_memory_fast"] = th["fast_mb"] / th["rssca_mb"] if th else np.nan
-        r["memory_fast"] = ratio(memget(m, "fast"), memget(m, "rssca"))
-        r["speedup_fcl"] = ratio(get(s, m, "fcl", "avg_ms"), get(s, m, "rssca", "avg_ms"))
-        r["speedup_fcl_oriented"] = ratio(get(s, m, "fcl-oriented", "avg_ms"), get(s, m, "rssca", "avg_ms"))
-        r["memory_fcl"] = ratio(memget(m, "fcl"), memget(m, "rssca"))
-        rows.append(r)
-    if drop is not None:
-        d = cell_summary(drop)
-        for m in model_order(d["model"]):
-            th = thesis.DROP.get(m)
-            r = dict(scenario="drop", model=m)
+    scenarios = [("shoot", s, thesis.SHOOT)] + ([("drop", cell_summary(drop), thesis.DROP)] if drop is not None else [])
+    for scenario, summary, claims in scenarios:
+        for m in model_order(summary["model"]):
+            th = claims.get(m)
+            measured = lambda me, col: ratio(get(summary, m, me, col), get(summary, m, "rssca", col))
+            r = dict(scenario=scenario, model=m)
             r["thesis_speedup_fast"] = th["fast_avg"] / th["rssca_avg"] if th else np.nan
-            r["speedup_fast"] = ratio(get(d, m, "fast", "avg_ms"), get(d, m, "rssca", "avg_ms"))
+            r["speedup_fast"] = measured("fast", "avg_ms")
             r["thesis_worst_fast"] = th["fast_worst"] / th["rssca_worst"] if th else np.nan
-            r["worst_fast"] = ratio(get(d, m, "fast", "worst_ms"), get(d, m, "rssca", "worst_ms"))
-            r["speedup_fcl"] = ratio(get(d, m, "fcl", "avg_ms"), get(d, m, "rssca", "avg_ms"))
-            r["speedup_fcl_oriented"] = ratio(get(d, m, "fcl-oriented", "avg_ms"), get(d, m, "rssca", "avg_ms"))
+            r["worst_fast"] = measured("fast", "worst_ms")
+            if scenario == "shoot":  # the thesis reports memory for the shoot models only
+                r["thesis_memory_fast"] = th["fast_mb"] / th["rssca_mb"] if th else np.nan
+                r["memory_fast"] = ratio(memget(m, "fast"), memget(m, "rssca"))
+            r["speedup_fcl"] = measured("fcl", "avg_ms")
+            r["speedup_fcl_oriented"] = measured("fcl-oriented", "avg_ms")
+            if scenario == "shoot":
+                r["memory_fcl"] = ratio(memget(m, "fcl"), memget(m, "rssca"))
             rows.append(r)
     return pd.DataFrame(rows)
 
@@ -168,6 +161,17 @@ INT_COLUMNS = {"frames", "colliding", "contacts", "triangles", "pieces", "thesis
                "correct", "missed", "false_contact", "early", "late", "gave_up", "not_applicable", "error"}
 
 
+def three_significant(x):
+    """|x| >= 1 to about three significant digits (no decimals from 100 up); shared by the
+    tables and the paper's numbers, which differ only below 1."""
+    ax = abs(x)
+    if ax >= 100:
+        return f"{x:.0f}"
+    if ax >= 10:
+        return f"{x:.1f}"
+    return f"{x:.2f}"
+
+
 def fmt(x, integer=False):
     """A number as a table shows it: integers plainly, others to 3 significant digits."""
     if isinstance(x, str):
@@ -181,12 +185,8 @@ def fmt(x, integer=False):
     ax = abs(x)
     if ax != 0 and (ax < 1e-3 or ax >= 1e6):
         return f"{x:.2e}"
-    if ax >= 100:
-        return f"{x:.0f}"
-    if ax >= 10:
-        return f"{x:.1f}"
     if ax >= 1:
-        return f"{x:.2f}"
+        return three_significant(x)
     return f"{x:.3f}"
 
 
