@@ -7,6 +7,7 @@ add_library(ccd
   src/rss_fit.cpp
   src/rss_distance.cpp
   src/bvh_build.cpp
+  src/node_pair_bound.cpp
   src/distance_query.cpp
   src/front_list.cpp
   src/motion_bound.cpp
@@ -14,6 +15,8 @@ add_library(ccd
   src/stage_upper.cpp
   src/stage_exact.cpp
   src/rssca.cpp
+  src/rssca_toc.cpp
+  src/toc_search.cpp
   src/method_settings.cpp
 )
 target_include_directories(ccd PUBLIC include)

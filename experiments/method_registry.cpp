@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "ccd/rssca.h"
+#include "ccd/rssca_toc.h"
 #include "fast/fast_ca.h"
 #include "fcl_ca.h"
 
@@ -13,6 +14,10 @@ const std::vector<MethodEntry>& method_registry() {
       {"rssca", "RSS-CA: three-stage conservative advancement over RSS hierarchies (this suite's method)",
        [](const ccd::Mesh& moving, const ccd::Mesh& fixed, const ccd::MethodSettings& settings) {
          return std::make_unique<ccd::RssCa>(moving, fixed, ccd::rssca_options(settings));
+       }},
+      {"rssca-toc", "RSS-CA-ToC: best-first search over the RSS hierarchies' pairs by certified time of contact, each pair on its own time (the suite's best conservative method)",
+       [](const ccd::Mesh& moving, const ccd::Mesh& fixed, const ccd::MethodSettings& settings) {
+         return std::make_unique<ccd::RssCaToc>(moving, fixed, ccd::rssca_toc_options(settings));
        }},
       {"fcl", "FCL 0.7 fcl::continuousCollide, conservative advancement: what a user of FCL gets (baselines/fcl)",
        [](const ccd::Mesh& moving, const ccd::Mesh& fixed, const ccd::MethodSettings& settings) {

@@ -5,6 +5,7 @@
 
 #include "ccd/distance_query.h"
 #include "ccd/triangle_distance.h"
+#include "node_pair_bound.h"
 #include "round_up.h"
 
 namespace ccd {
@@ -17,8 +18,9 @@ class Traversal {
       : a_(a), b_(b), pose_(a_to_b), stop_depth_(stop_depth), front_(front), aging_(aging),
         now_(aging != nullptr ? aging->time : 0.0) {}
 
-  DistanceResult run(const FrontList& start) {
+  DistanceResult run(const FrontList& start, double cutoff) {
     front_.clear();
+    result_.distance = cutoff;
     if (start.empty()) return result_;
     // Algorithm 3.3: the entry that held the minimum last time first, for a tight bound early.
     const auto first = std::min_element(start.begin(), start.end(),
@@ -55,57 +57,11 @@ class Traversal {
       ++result_.kept_front_nodes;
   }
 
-  // A lower bound on the distance of a pair's geometry, with the direction it holds in.
-  // Each bound is the width of a slab that separates two convex sets holding the volumes
-  // (bounding spheres; the gap along one of the six rectangle axes; the exact RSS
-  // distance), so its distance and direction serve the front's motion bounds as well as
-  // the volumes' own (ccd/README.md). The exact RSS distance, the dearest, is computed
-  // only when `exact` asks for it and the cheap bounds do not exceed `cutoff` already.
+  // A lower bound on the distance of a pair's geometry, with the direction it holds in
+  // (node_pair_bound.h); the exact RSS distance only when `exact` asks for it.
   ClosestPoints bv_distance(std::int32_t ia, std::int32_t ib, double cutoff, bool exact) {
     ++result_.bv_tests;
-    const RssNode& na = a_.node(ia);
-    const RssNode& nb = b_.node(ib);
-    const Vec3 ca = pose_.apply(Vec3(na.center[0], na.center[1], na.center[2]));
-    const Vec3 cb(nb.center[0], nb.center[1], nb.center[2]);
-    const double ra = na.sphere_radius(), rb = nb.sphere_radius();
-    const Vec3 between = cb - ca;
-    const double sphere_reach = cutoff + ra + rb;
-    if (between.squaredNorm() > sphere_reach * sphere_reach) {
-      const double length = between.norm();
-      return slab(ca, between / length, length - ra - rb, ra);
-    }
-    const Rss a = na.rss().transformed(pose_.rotation, pose_.translation);
-    const Rss b = nb.rss();
-    // Reach of a volume from its centre along unit axis n.
-    auto reach = [](const Rss& r, const Vec3& n) {
-      return 0.5 * (r.length[0] * std::abs(n.dot(r.axes.col(0))) + r.length[1] * std::abs(n.dot(r.axes.col(1)))) +
-             r.radius;
-    };
-    const Vec3 axes[6] = {a.axes.col(2), b.axes.col(2), a.axes.col(0), a.axes.col(1), b.axes.col(0), b.axes.col(1)};
-    double best_gap = -INFINITY;
-    Vec3 best_axis = Vec3::Zero();
-    double best_reach = 0.0;
-    for (const Vec3& n : axes) {
-      const double along = n.dot(between);
-      const double reach_a = reach(a, n);
-      const double gap = std::abs(along) - reach_a - reach(b, n);
-      if (gap > best_gap) {
-        best_gap = gap;
-        best_axis = along > 0.0 ? n : Vec3(-n);
-        best_reach = reach_a;
-      }
-    }
-    if (!exact || best_gap > cutoff) {
-      if (best_gap <= 0.0) return {0.0, ca, ca};  // overlapping slabs: no bound, no direction
-      return slab(ca, best_axis, best_gap, best_reach);
-    }
-    return rss_distance(a, b);
-  }
-
-  // The bound of a slab of width `gap` normal to `n`, starting `reach` beyond `from`.
-  static ClosestPoints slab(const Vec3& from, const Vec3& n, double gap, double reach) {
-    const Vec3 side_a = from + reach * n;
-    return {gap, side_a, side_a + gap * n};
+    return node_pair_bound(a_.node(ia), b_.node(ib), pose_, cutoff, exact);
   }
 
   // da = FrontNode::kTrianglePair for a triangle pair.
@@ -183,13 +139,13 @@ class Traversal {
         {a_.vertex(ta[0]).squaredNorm(), a_.vertex(ta[1]).squaredNorm(), a_.vertex(ta[2]).squaredNorm()})));
     Vec3 center_a, center_b;
     double ra, rb;
-    bounding_sphere(tri_a, &center_a, &ra);
-    bounding_sphere(tri_b, &center_b, &rb);
+    triangle_sphere(tri_a, &center_a, &ra);
+    triangle_sphere(tri_b, &center_b, &rb);
     const Vec3 between = center_b - center_a;
     const double reach = result_.distance + ra + rb;
     if (between.squaredNorm() > reach * reach) {
       const double length = between.norm();
-      push(sa, sb, FrontNode::kTrianglePair, 0, slab(center_a, between / length, length - ra - rb, ra), radius_a);
+      push(sa, sb, FrontNode::kTrianglePair, 0, slab_bound(center_a, between / length, length - ra - rb, ra), radius_a);
       return;
     }
     ++result_.tri_tests;
@@ -202,13 +158,6 @@ class Traversal {
       result_.point_b = c.point_b;
     }
     push(sa, sb, FrontNode::kTrianglePair, 0, c, radius_a);
-  }
-
-  // Centroid and the farthest vertex from it.
-  static void bounding_sphere(const Triangle& t, Vec3* center, double* radius) {
-    *center = (t.v[0] + t.v[1] + t.v[2]) / 3.0;
-    *radius = std::sqrt(std::max({(t.v[0] - *center).squaredNorm(), (t.v[1] - *center).squaredNorm(),
-                                  (t.v[2] - *center).squaredNorm()}));
   }
 
   const RssBvh& a_;
@@ -224,8 +173,8 @@ class Traversal {
 }  // namespace
 
 DistanceResult distance_query(const RssBvh& a, const RssBvh& b, const Pose& a_to_b, const FrontList& start,
-                              int stop_depth, FrontList& front, const FrontAging* aging) {
-  return Traversal(a, b, a_to_b, stop_depth, front, aging).run(start);
+                              int stop_depth, FrontList& front, const FrontAging* aging, double cutoff) {
+  return Traversal(a, b, a_to_b, stop_depth, front, aging).run(start, cutoff);
 }
 
 FrontList root_front(const RssBvh& moving) {

@@ -16,6 +16,36 @@ double motion_bound_undirected(const RelativeVelocity& velocity, double radius_b
   return velocity.linear.norm() + velocity.angular.norm() * radius_bound;
 }
 
+double sphere_reach_time(const Vec3& start_offset, const Vec3& velocity, double reach) {
+  // |c0 + t v| = reach: the smaller root of a quadratic.
+  const double c = start_offset.squaredNorm() - reach * reach;
+  if (c <= 0.0) return 0.0;  // within reach at t = 0
+  const double a = velocity.squaredNorm();
+  const double b = 2.0 * velocity.dot(start_offset);
+  const double discriminant = b * b - 4.0 * a * c;
+  if (a == 0.0 || b >= 0.0 || discriminant < 0.0) return std::numeric_limits<double>::infinity();  // still, receding or passing wide
+  // In the form that does not cancel: 2c / (-b + sqrt(disc)).
+  return 2.0 * c / (-b + std::sqrt(discriminant));
+}
+
+double step_directional(const RelativeVelocity& velocity, const Vec3& normal, double radius_bound, double room) {
+  const double rate = motion_bound_directional(velocity, normal, radius_bound);
+  return rate > 0.0 ? room / rate : std::numeric_limits<double>::infinity();
+}
+
+double step_about_center(const RelativeVelocity& velocity, const Vec3& normal, const Vec3& center_offset,
+                         double radius, double room) {
+  // A point x = c + u, |u| <= radius, moves at v + w x c(s) + w x u(s); along n that is at
+  // most n.(v + w x c(s)) + |n x w| radius, and n.(w x c(s)) changes at the rate
+  // n.(w x (w x c(s))), at most |w|^2 |c| in size (c turns about the origin at |w|).
+  const double alpha = normal.dot(velocity.linear + velocity.angular.cross(center_offset)) +
+                       normal.cross(velocity.angular).norm() * radius;
+  const double beta = 0.5 * velocity.angular.squaredNorm() * center_offset.norm();
+  if (beta == 0.0) return alpha > 0.0 ? room / alpha : std::numeric_limits<double>::infinity();
+  // alpha s + beta s^2 = room, the positive root in the form that does not cancel.
+  return 2.0 * room / (alpha + std::sqrt(alpha * alpha + 4.0 * beta * room));
+}
+
 double advancement_directional(const FrontList& front, const RelativeVelocity& velocity, double clearance) {
   double step = std::numeric_limits<double>::infinity();
   for (const FrontNode& n : front) {

@@ -1,16 +1,20 @@
-// RSS-CA against an independent, certified reference (exhaustive triangle distances and
+// RSS-CA and RSS-CA-ToC against an independent, certified reference (exhaustive triangle distances and
 // time subdivision with the undirected speed bound), in the sense of scenario.md: no
 // false contact, no touching before the reported time, no missed contact. A motion whose
 // minimum distance lies between (1 + contact_margin) / 2 * threshold and the threshold may
-// be answered either way (rssca.h); such answers are counted, not failed.
+// be answered either way (rssca.h; for RSS-CA-ToC, whose steps use directional bounds, a
+// minimum between the clearance and the threshold); such answers are counted, not failed.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <iostream>
+#include <functional>
+#include <memory>
 #include <random>
 
 #include "ccd/mesh.h"
 #include "ccd/rssca.h"
+#include "ccd/rssca_toc.h"
 #include "ccd/triangle_distance.h"
 #include "test_support.h"
 
@@ -20,6 +24,8 @@ using ccd::CcdResult;
 using ccd::LinearMotion;
 using ccd::RssCa;
 using ccd::RssCaOptions;
+using ccd::RssCaToc;
+using ccd::RssCaTocOptions;
 using Kind = MotionReference::Kind;
 
 namespace {
@@ -79,7 +85,7 @@ void log_tally(const std::string& what, const Tally& t) {
 
 // Checks one RSS-CA answer against the reference, as scenario.md defines correctness.
 void expect_correct_answer(const Mesh& moving, const Mesh& fixed, const CulledDistance& distance,
-                           const CcdQuery& query, const CcdResult& result, double contact_margin, Tally* tally) {
+                           const CcdQuery& query, const CcdResult& result, double detect_fraction, Tally* tally) {
   SCOPED_TRACE(describe(query));
   ++tally->queries;
   ASSERT_EQ(result.status, ccd::QueryStatus::ok) << "the query gave up";
@@ -114,7 +120,7 @@ void expect_correct_answer(const Mesh& moving, const Mesh& fixed, const CulledDi
     }
   } else {
     EXPECT_EQ(result.toc, 1.0) << "toc is 1 when there is no contact";
-    const double must_detect = 0.5 * (1.0 + contact_margin) * query.threshold;
+    const double must_detect = detect_fraction * query.threshold;
     const MotionReference::Crossing hit = reference.first_time_at_most(must_detect);
     if (hit.kind == Kind::found) {
       ADD_FAILURE() << "missed contact: the distance is " << reference.at(hit.t).distance << " at t = " << hit.t
@@ -131,15 +137,33 @@ void expect_correct_answer(const Mesh& moving, const Mesh& fixed, const CulledDi
   tally->evaluations += reference.evaluations();
 }
 
-// Runs every query through one RssCa (so state kept between queries is exercised too).
-Tally run_and_check(const Mesh& moving, const Mesh& fixed, const std::vector<CcdQuery>& queries,
-                    const RssCaOptions& options = {}) {
-  RssCa method(moving, fixed, options);
+// A method under test: how to build it, and the least distance (in thresholds) at which
+// it must report a contact. RSS-CA steps with undirected bounds in its exact stage, so a
+// dip to (1 + margin) / 2 thresholds cannot be stepped over (ccd/README.md); RSS-CA-ToC's
+// directional steps guarantee a dip to the clearance, margin thresholds.
+struct MethodUnderTest {
+  const char* name;
+  std::function<std::unique_ptr<ccd::CcdMethod>(const Mesh&, const Mesh&)> make;
+  double detect_fraction;
+};
+
+MethodUnderTest rssca_with(const char* name, const RssCaOptions& o) {
+  return {name, [o](const Mesh& a, const Mesh& b) { return std::make_unique<RssCa>(a, b, o); },
+          0.5 * (1.0 + o.contact_margin)};
+}
+
+MethodUnderTest rssca_toc_with(const char* name, const RssCaTocOptions& o) {
+  return {name, [o](const Mesh& a, const Mesh& b) { return std::make_unique<RssCaToc>(a, b, o); }, o.contact_margin};
+}
+
+// Runs every query through one method object (so state kept between queries is exercised too).
+Tally run_and_check(const MethodUnderTest& m, const Mesh& moving, const Mesh& fixed, const std::vector<CcdQuery>& queries) {
+  const std::unique_ptr<ccd::CcdMethod> method = m.make(moving, fixed);
   const CulledDistance distance(moving, fixed);
   Tally tally;
   for (const CcdQuery& q : queries) {
-    const CcdResult r = method.query(q);
-    expect_correct_answer(moving, fixed, distance, q, r, options.contact_margin, &tally);
+    const CcdResult r = method->query(q);
+    expect_correct_answer(moving, fixed, distance, q, r, m.detect_fraction, &tally);
   }
   return tally;
 }
@@ -248,25 +272,31 @@ TEST(Reference, SubdivisionAgreesWithDenseSampling) {
 
 // ---------------------------------------------------------------- random scenario queries
 
-TEST(RssCaRandom, TorusAgainstSphere) {
+// Every test below runs on both methods with their default settings.
+class CcdMethodTest : public ::testing::TestWithParam<MethodUnderTest> {};
+INSTANTIATE_TEST_SUITE_P(Methods, CcdMethodTest,
+                         ::testing::Values(rssca_with("rssca", {}), rssca_toc_with("rssca_toc", {})),
+                         [](const ::testing::TestParamInfo<MethodUnderTest>& info) { return std::string(info.param.name); });
+
+TEST_P(CcdMethodTest, TorusAgainstSphere) {
   const Mesh moving = small_torus(), fixed = small_sphere();
-  const Tally t = run_and_check(moving, fixed, shoot_queries(10, 100));
+  const Tally t = run_and_check(GetParam(), moving, fixed, shoot_queries(10, 100));
   log_tally("torus against sphere", t);
   EXPECT_GT(t.contacts, 10);
   EXPECT_GT(t.clean_misses, 5);
 }
 
-TEST(RssCaRandom, SoupAgainstTorus) {
+TEST_P(CcdMethodTest, SoupAgainstTorus) {
   const Mesh moving = small_soup(), fixed = small_torus();
-  const Tally t = run_and_check(moving, fixed, shoot_queries(11, 80));
+  const Tally t = run_and_check(GetParam(), moving, fixed, shoot_queries(11, 80));
   log_tally("soup against torus", t);
   EXPECT_GT(t.contacts, 10);
 }
 
-TEST(RssCaRandom, OneMeshOnBothSides) {
+TEST_P(CcdMethodTest, OneMeshOnBothSides) {
   // The same Mesh object for both models: RssCa shares one hierarchy.
   const Mesh torus = small_torus();
-  const Tally t = run_and_check(torus, torus, shoot_queries(12, 80));
+  const Tally t = run_and_check(GetParam(), torus, torus, shoot_queries(12, 80));
   log_tally("torus against itself", t);
   EXPECT_GT(t.contacts, 10);
 }
@@ -330,14 +360,14 @@ std::vector<CcdQuery> grazing_queries(const CulledDistance& distance, std::uint3
 
 }  // namespace
 
-TEST(RssCaRandom, GrazingMotionsAroundTheThreshold) {
+TEST_P(CcdMethodTest, GrazingMotionsAroundTheThreshold) {
   // Least distances from 0.3 to 1.6 thresholds: contacts that must be found, the band
   // that may go either way, and near misses that must not be reported.
   for (int pair = 0; pair < 2; ++pair) {
     const Mesh moving = pair == 0 ? small_torus() : small_soup();
     const Mesh fixed = pair == 0 ? small_sphere() : small_torus();
     const CulledDistance distance(moving, fixed);
-    const Tally t = run_and_check(moving, fixed, grazing_queries(distance, 70 + pair, pair == 0 ? 15 : 25));
+    const Tally t = run_and_check(GetParam(), moving, fixed, grazing_queries(distance, 70 + pair, pair == 0 ? 15 : 25));
     log_tally(pair == 0 ? "grazing, torus against sphere" : "grazing, soup against torus", t);
     EXPECT_GT(t.contacts, 2);
     EXPECT_GT(t.clean_misses + t.band_misses, 2);
@@ -346,70 +376,96 @@ TEST(RssCaRandom, GrazingMotionsAroundTheThreshold) {
 
 // ---------------------------------------------------------------- each technique off
 
-struct Variant {
-  const char* name;
-  RssCaOptions options;
-};
+class TechniqueOff : public ::testing::TestWithParam<MethodUnderTest> {};
 
-class RssCaTechniqueOff : public ::testing::TestWithParam<Variant> {};
-
-TEST_P(RssCaTechniqueOff, StillCorrect) {
+TEST_P(TechniqueOff, StillCorrect) {
   const Mesh moving = small_torus(), fixed = small_soup();
-  const Tally t = run_and_check(moving, fixed, shoot_queries(20, 40), GetParam().options);
+  const Tally t = run_and_check(GetParam(), moving, fixed, shoot_queries(20, 40));
   log_tally(GetParam().name, t);
   EXPECT_GT(t.contacts, 5);
 }
 
 namespace {
-std::vector<Variant> technique_variants() {
-  std::vector<Variant> v;
+std::vector<MethodUnderTest> technique_variants() {
+  std::vector<MethodUnderTest> v;
   RssCaOptions o;
   o.sphere_stage = false;
-  v.push_back({"no_sphere_stage", o});
+  v.push_back(rssca_with("rssca_no_sphere_stage", o));
   o = {};
   o.upper_stage = false;
-  v.push_back({"no_upper_stage", o});
+  v.push_back(rssca_with("rssca_no_upper_stage", o));
   o = {};
   o.front_tracking = false;
-  v.push_back({"no_front_tracking", o});
+  v.push_back(rssca_with("rssca_no_front_tracking", o));
   o = {};
   o.front_aging = false;
-  v.push_back({"no_front_aging", o});
+  v.push_back(rssca_with("rssca_no_front_aging", o));
   o = {};
   o.exact_bound = ccd::ExactStepBound::model_radius;  // effective radius off: eq. 3.5
-  v.push_back({"model_radius_bound", o});
+  v.push_back(rssca_with("rssca_model_radius_bound", o));
   o = {};
   o.exact_bound = ccd::ExactStepBound::directional;
-  v.push_back({"directional_bound", o});
+  v.push_back(rssca_with("rssca_directional_bound", o));
   o = {};
   o.sphere_stage = o.upper_stage = o.front_tracking = o.front_aging = false;
   o.exact_bound = ccd::ExactStepBound::model_radius;
-  v.push_back({"everything_off", o});
+  v.push_back(rssca_with("rssca_everything_off", o));
   o = {};
   o.contact_margin = 0.5;
-  v.push_back({"contact_margin_half", o});
+  v.push_back(rssca_with("rssca_contact_margin_half", o));
   o = {};
   o.bvh.max_leaf_triangles = 1;
-  v.push_back({"leaf_size_1", o});
+  v.push_back(rssca_with("rssca_leaf_size_1", o));
+
+  RssCaTocOptions t;
+  t.sphere_stage = false;
+  v.push_back(rssca_toc_with("toc_no_sphere_stage", t));
+  t = {};
+  t.directional = false;
+  v.push_back(rssca_toc_with("toc_undirected", t));
+  t = {};
+  t.center_bound = false;
+  v.push_back(rssca_toc_with("toc_no_center_bound", t));
+  t = {};
+  t.exact_rss = !t.exact_rss;
+  v.push_back(rssca_toc_with("toc_exact_rss_switched", t));
+  for (double ratio : {0.0, 0.03, 1.0, 4.0}) {
+    t = {};
+    t.split_ratio = ratio;
+    static const char* names[] = {"toc_split_ratio_0", "toc_split_ratio_0_03", "toc_split_ratio_1", "toc_split_ratio_4"};
+    v.push_back(rssca_toc_with(names[ratio == 0.0 ? 0 : ratio < 0.1 ? 1 : ratio < 2 ? 2 : 3], t));
+  }
+  t = {};
+  t.contact_margin = 0.5;
+  v.push_back(rssca_toc_with("toc_contact_margin_half", t));
+  t = {};
+  t.contact_margin = 0.99;
+  v.push_back(rssca_toc_with("toc_contact_margin_0_99", t));
+  t = {};
+  t.bvh.max_leaf_triangles = 1;
+  v.push_back(rssca_toc_with("toc_leaf_size_1", t));
+  t = {};
+  t.sphere_stage = t.directional = t.center_bound = t.exact_rss = false;
+  v.push_back(rssca_toc_with("toc_everything_off", t));
   return v;
 }
 }  // namespace
 
-INSTANTIATE_TEST_SUITE_P(Options, RssCaTechniqueOff, ::testing::ValuesIn(technique_variants()),
-                         [](const ::testing::TestParamInfo<Variant>& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(Options, TechniqueOff, ::testing::ValuesIn(technique_variants()),
+                         [](const ::testing::TestParamInfo<MethodUnderTest>& info) { return std::string(info.param.name); });
 
 // ---------------------------------------------------------------- special motions
 
-TEST(RssCaMotion, PureTranslation) {
+TEST_P(CcdMethodTest, PureTranslation) {
   const Mesh moving = small_torus(), fixed = small_sphere();
   std::vector<CcdQuery> queries = shoot_queries(30, 30);
   for (CcdQuery& q : queries) q.moving.spin_angle = 0.0;
-  const Tally t = run_and_check(moving, fixed, queries);
+  const Tally t = run_and_check(GetParam(), moving, fixed, queries);
   log_tally("pure translation", t);
   EXPECT_GT(t.contacts, 5);
 }
 
-TEST(RssCaMotion, PureRotation) {
+TEST_P(CcdMethodTest, PureRotation) {
   // A long bar turning in place next to the sphere: only rotation brings them together.
   const Mesh bar = normalized(box_mesh(Vec3(45, 5, 5), 3)), fixed = small_sphere();
   std::mt19937 rng(31);
@@ -423,16 +479,17 @@ TEST(RssCaMotion, PureRotation) {
     m.spin_angle = uniform(rng, M_PI / 4, M_PI);
     queries.push_back(make_query(m, Pose{random_rotation(rng), Vec3::Zero()}));
   }
-  const Tally t = run_and_check(bar, fixed, queries);
+  const Tally t = run_and_check(GetParam(), bar, fixed, queries);
   log_tally("pure rotation", t);
   EXPECT_GT(t.contacts, 3);
   EXPECT_GT(t.clean_misses, 3);
 }
 
-TEST(RssCaMotion, NoMotionAtAll) {
+TEST_P(CcdMethodTest, NoMotionAtAll) {
   const Mesh moving = small_torus(), fixed = small_sphere();
   const CulledDistance distance(moving, fixed);
-  RssCa method(moving, fixed);
+  const std::unique_ptr<ccd::CcdMethod> method_owner = GetParam().make(moving, fixed);
+  ccd::CcdMethod& method = *method_owner;
   std::mt19937 rng(32);
   Tally tally;
   int in_contact = 0;
@@ -450,13 +507,13 @@ TEST(RssCaMotion, NoMotionAtAll) {
     if (r.collide) {
       EXPECT_EQ(r.toc, 0.0);
     }
-    expect_correct_answer(moving, fixed, distance, q, r, 0.9, &tally);
+    expect_correct_answer(moving, fixed, distance, q, r, GetParam().detect_fraction, &tally);
   }
   EXPECT_GT(in_contact, 0) << "some poses should be in contact";
   EXPECT_LT(in_contact, 30) << "some poses should be apart";
 }
 
-TEST(RssCaMotion, TouchingAtTheStart) {
+TEST_P(CcdMethodTest, TouchingAtTheStart) {
   std::mt19937 rng(33);
   const Pose frame{random_rotation(rng), random_vector(rng, 20.0)};
   // Two overlapping spheres moving apart.
@@ -468,13 +525,14 @@ TEST(RssCaMotion, TouchingAtTheStart) {
     m.spin_axis = Vec3::UnitY();
     m.spin_angle = 0.7;
     const CcdQuery q = make_query(motion_in_frame(m, frame), frame);
-    RssCa method(sphere, sphere);
+    const std::unique_ptr<ccd::CcdMethod> method_owner = GetParam().make(sphere, sphere);
+  ccd::CcdMethod& method = *method_owner;
     const CcdResult r = method.query(q);
     EXPECT_TRUE(r.collide);
     EXPECT_EQ(r.toc, 0.0);
     EXPECT_EQ(r.distance, 0.0);
     Tally tally;
-    expect_correct_answer(sphere, sphere, CulledDistance(sphere, sphere), q, r, 0.9, &tally);
+    expect_correct_answer(sphere, sphere, CulledDistance(sphere, sphere), q, r, GetParam().detect_fraction, &tally);
   }
   // Two cubes face to face (distance exactly 0), and 0.5e-3 apart, sliding apart.
   for (double gap : {0.0, 0.5e-3}) {
@@ -485,16 +543,17 @@ TEST(RssCaMotion, TouchingAtTheStart) {
     m.spin_axis = Vec3::UnitX();
     m.spin_angle = 0.3;
     const CcdQuery q = make_query(motion_in_frame(m, frame), frame);
-    RssCa method(cube, cube);
+    const std::unique_ptr<ccd::CcdMethod> method_owner = GetParam().make(cube, cube);
+  ccd::CcdMethod& method = *method_owner;
     const CcdResult r = method.query(q);
     EXPECT_TRUE(r.collide) << "gap " << gap;
     EXPECT_EQ(r.toc, 0.0) << "gap " << gap;
     Tally tally;
-    expect_correct_answer(cube, cube, CulledDistance(cube, cube), q, r, 0.9, &tally);
+    expect_correct_answer(cube, cube, CulledDistance(cube, cube), q, r, GetParam().detect_fraction, &tally);
   }
 }
 
-TEST(RssCaMotion, CleanMisses) {
+TEST_P(CcdMethodTest, CleanMisses) {
   std::mt19937 rng(34);
   // Paths far from each other.
   {
@@ -503,14 +562,16 @@ TEST(RssCaMotion, CleanMisses) {
     const Vec3 side = m.linear_velocity().unitOrthogonal();
     m.start.translation += 200.0 * side;
     m.end_translation += 200.0 * side;
-    RssCa method(moving, fixed);
+    const std::unique_ptr<ccd::CcdMethod> method_owner = GetParam().make(moving, fixed);
+  ccd::CcdMethod& method = *method_owner;
     EXPECT_FALSE(method.query(make_query(m)).collide);
   }
   // A ball flying through the hole of a torus, spinning: the bounding spheres overlap
   // throughout the passage, the models never come within the threshold.
   const Mesh ball = sphere_mesh(12.0, 10, 16), ring = torus_mesh(35.0, 10.0, 24, 12);
   const CulledDistance distance(ball, ring);
-  RssCa method(ball, ring);
+  const std::unique_ptr<ccd::CcdMethod> method_owner = GetParam().make(ball, ring);
+  ccd::CcdMethod& method = *method_owner;
   for (int i = 0; i < 5; ++i) {
     LinearMotion m;
     m.start = Pose{random_rotation(rng), Vec3(uniform(rng, -3, 3), uniform(rng, -3, 3), -120)};
@@ -525,10 +586,11 @@ TEST(RssCaMotion, CleanMisses) {
   }
 }
 
-TEST(RssCaMotion, NearMissJustAboveTheThreshold) {
+TEST_P(CcdMethodTest, NearMissJustAboveTheThreshold) {
   const CornerPair pair;
   const CulledDistance distance(pair.cube, pair.cube);
-  RssCa method(pair.cube, pair.cube);
+  const std::unique_ptr<ccd::CcdMethod> method_owner = GetParam().make(pair.cube, pair.cube);
+  ccd::CcdMethod& method = *method_owner;
   std::mt19937 rng(35);
   for (double gap : {1.05e-3, 1.2e-3, 2e-3}) {
     for (double spin : {0.0, M_PI / 4}) {
@@ -546,10 +608,11 @@ TEST(RssCaMotion, NearMissJustAboveTheThreshold) {
   }
 }
 
-TEST(RssCaMotion, NearHitClearlyBelowTheThreshold) {
+TEST_P(CcdMethodTest, NearHitClearlyBelowTheThreshold) {
   const CornerPair pair;
   const CulledDistance distance(pair.cube, pair.cube);
-  RssCa method(pair.cube, pair.cube);
+  const std::unique_ptr<ccd::CcdMethod> method_owner = GetParam().make(pair.cube, pair.cube);
+  ccd::CcdMethod& method = *method_owner;
   std::mt19937 rng(36);
   Tally tally;
   for (double gap : {0.1e-3, 0.5e-3, 0.9e-3}) {
@@ -560,7 +623,7 @@ TEST(RssCaMotion, NearHitClearlyBelowTheThreshold) {
       ASSERT_EQ(reference.first_time_at_most(0.95 * kThreshold).kind, Kind::found) << "gap " << gap;
       const CcdResult r = method.query(q);
       EXPECT_TRUE(r.collide) << "missed contact, gap " << gap << ": " << describe(q);
-      expect_correct_answer(pair.cube, pair.cube, distance, q, r, 0.9, &tally);
+      expect_correct_answer(pair.cube, pair.cube, distance, q, r, GetParam().detect_fraction, &tally);
     }
   }
   // Faces sliding past each other 0.5e-3 apart (many triangle pairs at the minimum).
@@ -571,16 +634,18 @@ TEST(RssCaMotion, NearHitClearlyBelowTheThreshold) {
   m.spin_axis = Vec3::UnitZ();
   m.spin_angle = M_PI / 4;
   const CcdQuery q = make_query(m);
-  RssCa faces(cube, cube);
+  const std::unique_ptr<ccd::CcdMethod> faces_owner = GetParam().make(cube, cube);
+  ccd::CcdMethod& faces = *faces_owner;
   const CcdResult r = faces.query(q);
   EXPECT_TRUE(r.collide) << "missed contact of sliding faces";
-  expect_correct_answer(cube, cube, CulledDistance(cube, cube), q, r, 0.9, &tally);
+  expect_correct_answer(cube, cube, CulledDistance(cube, cube), q, r, GetParam().detect_fraction, &tally);
 }
 
-TEST(RssCaMotion, ContactAtTheVeryEnd) {
+TEST_P(CcdMethodTest, ContactAtTheVeryEnd) {
   const CornerPair pair;
   const CulledDistance distance(pair.cube, pair.cube);
-  RssCa method(pair.cube, pair.cube);
+  const std::unique_ptr<ccd::CcdMethod> method_owner = GetParam().make(pair.cube, pair.cube);
+  ccd::CcdMethod& method = *method_owner;
   std::mt19937 rng(37);
   Tally tally;
   const Pose frame{random_rotation(rng), random_vector(rng, 30.0)};
@@ -589,14 +654,14 @@ TEST(RssCaMotion, ContactAtTheVeryEnd) {
   const CcdResult r = method.query(hit);
   EXPECT_TRUE(r.collide);
   EXPECT_GT(r.toc, 0.99);
-  expect_correct_answer(pair.cube, pair.cube, distance, hit, r, 0.9, &tally);
+  expect_correct_answer(pair.cube, pair.cube, distance, hit, r, GetParam().detect_fraction, &tally);
   // Stopping 1.5e-3 short: no contact.
   const CcdQuery stop = pair.come_down(60.0, 1.5e-3, frame);
   EXPECT_EQ(MotionReference(distance, pair.cube, stop).first_time_at_most(kThreshold).kind, Kind::none);
   EXPECT_FALSE(method.query(stop).collide);
 }
 
-TEST(RssCaMotion, ThinFeaturesMovingFastDoNotTunnel) {
+TEST_P(CcdMethodTest, ThinFeaturesMovingFastDoNotTunnel) {
   std::mt19937 rng(38);
   Tally tally;
   // A needle-thin triangle shot through a plate of two triangles, and a thin plate shot
@@ -630,26 +695,27 @@ TEST(RssCaMotion, ThinFeaturesMovingFastDoNotTunnel) {
       const CulledDistance distance(*c.moving, *c.fixed);
       ASSERT_EQ(MotionReference(distance, *c.moving, q).first_time_at_most(0.0).kind, Kind::found)
           << "test setup: they must pass through each other";
-      RssCa method(*c.moving, *c.fixed);
+      const std::unique_ptr<ccd::CcdMethod> method_owner = GetParam().make(*c.moving, *c.fixed);
+  ccd::CcdMethod& method = *method_owner;
       const CcdResult r = method.query(q);
       EXPECT_TRUE(r.collide) << "tunnelled: " << describe(q);
-      expect_correct_answer(*c.moving, *c.fixed, distance, q, r, 0.9, &tally);
+      expect_correct_answer(*c.moving, *c.fixed, distance, q, r, GetParam().detect_fraction, &tally);
     }
   }
 }
 
-TEST(RssCaMotion, NonManifoldSoup) {
+TEST_P(CcdMethodTest, NonManifoldSoup) {
   const Mesh soup = non_manifold_soup(), sphere = small_sphere();
   EXPECT_GE(soup.degenerate_triangle_count(), 3u);
-  const Tally moving_soup = run_and_check(soup, sphere, shoot_queries(40, 50));
+  const Tally moving_soup = run_and_check(GetParam(), soup, sphere, shoot_queries(40, 50));
   log_tally("non-manifold soup moving", moving_soup);
   EXPECT_GT(moving_soup.contacts, 5);
-  const Tally fixed_soup = run_and_check(sphere, soup, shoot_queries(41, 30));
+  const Tally fixed_soup = run_and_check(GetParam(), sphere, soup, shoot_queries(41, 30));
   log_tally("non-manifold soup fixed", fixed_soup);
   EXPECT_GT(fixed_soup.contacts, 5);
 }
 
-TEST(RssCaResult, ReportsWorldPointsAndTheTrianglePair) {
+TEST_P(CcdMethodTest, ReportsWorldPointsAndTheTrianglePair) {
   // The fixed model far from the world origin and turned: points in its own frame, or a
   // pair not realising the distance, fail expect_correct_answer's checks.
   const Mesh moving = small_torus(), fixed = small_soup();
@@ -659,7 +725,7 @@ TEST(RssCaResult, ReportsWorldPointsAndTheTrianglePair) {
     const Pose frame{random_rotation(rng), Vec3(300, -200, 150) + random_vector(rng, 50.0)};
     queries.push_back(make_query(motion_in_frame(random_shoot_motion(rng, 150.0, 15.0), frame), frame));
   }
-  const Tally t = run_and_check(moving, fixed, queries);
+  const Tally t = run_and_check(GetParam(), moving, fixed, queries);
   EXPECT_GT(t.contacts, 10);
 }
 
@@ -709,4 +775,44 @@ TEST(RssCaInterface, RejectsABadThresholdAndReportsGivingUp) {
   EXPECT_EQ(r.status, ccd::QueryStatus::iteration_limit);
   EXPECT_LE(r.stats.total_iterations(), 2);
   EXPECT_GT(limited.memory_bytes(), 0u);
+}
+
+TEST(RssCaTocInterface, OptionsFromSettings) {
+  const RssCaTocOptions o = ccd::rssca_toc_options({{"stage1", "off"},
+                                                    {"directional", "0"},
+                                                    {"center_bound", "false"},
+                                                    {"exact_rss", "on"},
+                                                    {"split_ratio", "0.5"},
+                                                    {"contact_margin", "0.99"},
+                                                    {"leaf_size", "4"},
+                                                    {"max_evaluations", "1000"}});
+  EXPECT_FALSE(o.sphere_stage);
+  EXPECT_FALSE(o.directional);
+  EXPECT_FALSE(o.center_bound);
+  EXPECT_TRUE(o.exact_rss);
+  EXPECT_EQ(o.split_ratio, 0.5);
+  EXPECT_EQ(o.contact_margin, 0.99);
+  EXPECT_EQ(o.bvh.max_leaf_triangles, 4);
+  EXPECT_EQ(o.max_evaluations, 1000);
+  EXPECT_THROW(ccd::rssca_toc_options({{"no_such_key", "1"}}), std::invalid_argument);
+  EXPECT_THROW(ccd::rssca_toc_options({{"split_ratio", "-1"}}), std::invalid_argument);
+  EXPECT_THROW(ccd::rssca_toc_options({{"contact_margin", "1"}}), std::invalid_argument);
+}
+
+TEST(RssCaTocInterface, RejectsABadThresholdAndReportsGivingUp) {
+  const Mesh torus = small_torus();
+  RssCaToc method(torus, torus);
+  CcdQuery q = shoot_queries(60, 1).front();
+  q.threshold = -1.0;
+  EXPECT_THROW(method.query(q), std::invalid_argument);
+  RssCaTocOptions few;
+  few.max_evaluations = 3;
+  RssCaToc limited(torus, torus, few);
+  CcdQuery hit = shoot_queries(61, 1).front();
+  hit.moving.end_translation = hit.fixed.translation;
+  hit.moving.start.translation = hit.fixed.translation + Vec3(150, 0, 0);
+  const CcdResult r = limited.query(hit);
+  EXPECT_EQ(r.status, ccd::QueryStatus::iteration_limit);
+  EXPECT_FALSE(r.collide);
+  EXPECT_LE(r.stats.bv_tests + r.stats.tri_tests, 3);
 }

@@ -42,10 +42,13 @@ struct FrontAging {
 // `start` must be a front of these two trees (root_front() for a fresh query); the
 // pair with the smallest stored distance is traversed first, for an early tight bound.
 // The stopping front is written to `front` (cleared first; may not alias `start`).
-// Without `aging` every start pair is tested again.
+// Without `aging` every start pair is tested again. With a finite `cutoff` only pairs
+// closer than it are looked for (a known contact's distance): when none is, the result
+// keeps distance = cutoff and no triangle pair (tri_a = -1).
 DistanceResult distance_query(const RssBvh& a, const RssBvh& b, const Pose& a_to_b,
                               const FrontList& start, int stop_depth, FrontList& front,
-                              const FrontAging* aging = nullptr);
+                              const FrontAging* aging = nullptr,
+                              double cutoff = std::numeric_limits<double>::infinity());
 
 // The front of a fresh query: the root pair.
 FrontList root_front(const RssBvh& moving);

@@ -21,6 +21,26 @@ double motion_bound_directional(const RelativeVelocity& velocity, const Vec3& no
 // origin: |v| + r |w|.
 double motion_bound_undirected(const RelativeVelocity& velocity, double radius_bound);
 
+// The first t >= 0 at which a sphere whose centre starts `start_offset` from a fixed
+// centre and moves with `velocity` comes within `reach` of it (thesis eq. 3.2): 0 when it
+// starts within reach, infinity when it never comes.
+double sphere_reach_time(const Vec3& start_offset, const Vec3& velocity, double reach);
+
+// How long a pair separated by a slab of width `room` + clearance, normal `normal`, keeps
+// the clearance, from eq. 3.4 with the moving side within `radius_bound` of the model
+// origin: room / (v.n + |n x w| radius_bound); infinity when that rate is <= 0.
+double step_directional(const RelativeVelocity& velocity, const Vec3& normal, double radius_bound, double room);
+
+// The same from the moving side's own centre: the side lies within `radius` of a point
+// `center_offset` from the model origin (fixed frame, at the step's start). Along n a
+// point gains at most alpha s + beta s^2 over a time s, alpha = n.(v + w x c) + |n x w|
+// radius, beta = |w|^2 |c| / 2 (ccd/README.md, "The bound about a centre"); the step is
+// the first s where that reaches `room`. Never larger than eq. 3.4's rate at s = 0,
+// but free of the model radius: a small side far from the origin that slides along n
+// gets a long step.
+double step_about_center(const RelativeVelocity& velocity, const Vec3& normal, const Vec3& center_offset,
+                         double radius, double room);
+
 // Largest time step after which every front entry is still at least `clearance` apart,
 // each entry bounded by eq. 3.4 with its own slab normal and radius (stage 2, and stage 3
 // with the directional bound). Infinity when no entry can close in.

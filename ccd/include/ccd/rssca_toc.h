@@ -1,0 +1,74 @@
+// RSS-CA-ToC: the suite's best conservative advancement on the RSS hierarchy of RSS-CA.
+// Where RSS-CA advances the whole model in lock-step (one time for every pair, a new
+// distance query at each step), RSS-CA-ToC gives every pair of the bounding-volume
+// traversal tree its own time: a best-first search over the pairs' certified
+// time-of-contact bounds. The pair with the earliest bound is looked at next, at its own
+// time: far apart, it is advanced by its own conservative step; close, it is split; a
+// triangle pair within the threshold at the earliest time of all is the contact. No
+// distance is computed more exactly than the step needs, and a pair that stays clear
+// longer than the contact is never looked at again (time-of-contact culling).
+// ccd/README.md ("RSS-CA-ToC") gives the algorithm and why every step is conservative.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "ccd/bvh.h"
+#include "ccd/front_list.h"
+#include "ccd/method.h"
+
+namespace ccd {
+
+// Every addition over RSS-CA can be switched off, for the ablation.
+struct RssCaTocOptions {
+  bool sphere_stage = true;    // the search starts when the bounding spheres come within reach (thesis 3.3)
+  bool directional = true;     // eq. 3.4 for every pair; off: eq. 3.5 with the pair's own radius
+  bool center_bound = true;    // also the bound about the moving side's own centre (motion_bound.h)
+  bool exact_rss = true;       // the exact RSS distance where the cheap bounds would split a pair
+  // A pair closer than split_ratio * (the sum of its two bounding-sphere radii) is split,
+  // a farther one advanced: far from each other, two children are no closer than their
+  // parents, so splitting would only double the work.
+  double split_ratio = 1.0;
+  // Steps keep every pair contact_margin * threshold apart, so the models never touch
+  // before the reported time and a motion whose distance reaches that clearance is never
+  // stepped over (ccd/README.md).
+  double contact_margin = 0.9;
+  std::int64_t max_evaluations = 200000000;  // pair evaluations per query; beyond: iteration_limit
+  BvhOptions bvh;
+};
+
+// Reads "key=value" settings (stage1, directional, center_bound, exact_rss, split_ratio,
+// contact_margin, max_evaluations, leaf_size); throws std::invalid_argument naming an
+// unknown key or a bad value.
+RssCaTocOptions rssca_toc_options(const MethodSettings& settings);
+
+class RssCaToc final : public CcdMethod {
+ public:
+  // The two models may be the same mesh object: then one hierarchy serves both.
+  RssCaToc(const Mesh& moving, const Mesh& fixed, const RssCaTocOptions& options = {});
+
+  CcdResult query(const CcdQuery& query) override;
+  std::size_t memory_bytes() const override;
+
+  const RssBvh& moving_bvh() const { return *moving_; }
+
+  // A pair of the traversal tree waiting at its certified time: every triangle pair below
+  // it stays farther apart than the clearance before `time`. Triangle pairs have a < 0
+  // (slot ~a of the moving model, slot b of the fixed one).
+  struct TimedPair {
+    double time;
+    std::int32_t a, b;
+  };
+
+ private:
+  std::shared_ptr<const RssBvh> moving_;
+  std::shared_ptr<const RssBvh> fixed_;
+  RssCaTocOptions options_;
+  // Kept between queries so a warm query allocates nothing.
+  std::vector<TimedPair> queue_;  // a binary heap, earliest time on top
+  std::vector<TimedPair> stack_;  // pairs looked at within one time
+  FrontList feature_front_;       // the closest-features query at the contact time
+};
+
+}  // namespace ccd

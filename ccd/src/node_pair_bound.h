@@ -1,0 +1,31 @@
+// Lower bounds on the distance between the geometry below two hierarchy nodes, or two
+// triangles, each the width of a slab between two convex sets that hold them, so its
+// direction serves the motion bounds as well as its distance (ccd/README.md, "Why the
+// steps are safe"). Shared by the distance query (RSS-CA) and the time-of-contact search
+// (RSS-CA-ToC). Internal to the library.
+#pragma once
+
+#include "ccd/bvh.h"
+#include "ccd/motion.h"
+#include "ccd/triangle_distance.h"
+
+namespace ccd {
+
+// The bound of a slab of width `gap` normal to the unit `n`, whose near side lies `reach`
+// beyond `from` along n.
+inline ClosestPoints slab_bound(const Vec3& from, const Vec3& n, double gap, double reach) {
+  const Vec3 side_a = from + reach * n;
+  return {gap, side_a, side_a + gap * n};
+}
+
+// Node `na` of the moving model (mapped by `a_to_b`) against node `nb` of the fixed one:
+// the distance of their bounding spheres, then the best gap along the six rectangle axes;
+// the exact RSS distance, the dearest, only when `exact` asks for it and the cheap bounds
+// do not already exceed `cutoff`. `center_a` receives na's centre in b's frame.
+ClosestPoints node_pair_bound(const RssNode& na, const RssNode& nb, const Pose& a_to_b, double cutoff, bool exact,
+                              Vec3* center_a = nullptr);
+
+// Centroid and the farthest vertex from it: a sphere that holds the triangle.
+void triangle_sphere(const Triangle& t, Vec3* center, double* radius);
+
+}  // namespace ccd

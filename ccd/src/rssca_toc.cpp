@@ -1,0 +1,37 @@
+// RSS-CA-ToC: options and the method object; the search itself is in toc_search.cpp.
+#include "ccd/rssca_toc.h"
+
+#include <stdexcept>
+
+#include "ccd/method_settings.h"
+
+namespace ccd {
+
+RssCaTocOptions rssca_toc_options(const MethodSettings& settings) {
+  const char* m = "rssca-toc";
+  RssCaTocOptions o;
+  for (const auto& [key, value] : settings) {
+    if (key == "stage1") o.sphere_stage = setting_switch(m, key, value);
+    else if (key == "directional") o.directional = setting_switch(m, key, value);
+    else if (key == "center_bound") o.center_bound = setting_switch(m, key, value);
+    else if (key == "exact_rss") o.exact_rss = setting_switch(m, key, value);
+    else if (key == "split_ratio") o.split_ratio = setting_number(m, key, value, 0.0, 1e3);
+    else if (key == "contact_margin") o.contact_margin = setting_number(m, key, value, 0.0, 0.999);
+    else if (key == "max_evaluations") o.max_evaluations = static_cast<std::int64_t>(setting_number(m, key, value, 1.0, 1e12));
+    else if (key == "leaf_size") o.bvh.max_leaf_triangles = static_cast<int>(setting_number(m, key, value, 1.0, 64.0));
+    else throw std::invalid_argument("unknown rssca-toc setting '" + key + "'");
+  }
+  return o;
+}
+
+RssCaToc::RssCaToc(const Mesh& moving, const Mesh& fixed, const RssCaTocOptions& options)
+    : moving_(std::make_shared<RssBvh>(moving, options.bvh)),
+      fixed_(&moving == &fixed ? moving_ : std::make_shared<RssBvh>(fixed, options.bvh)),
+      options_(options) {}
+
+std::size_t RssCaToc::memory_bytes() const {
+  return moving_->memory_bytes() + (queue_.capacity() + stack_.capacity()) * sizeof(TimedPair) +
+         feature_front_.capacity() * sizeof(FrontNode);
+}
+
+}  // namespace ccd

@@ -1,0 +1,219 @@
+// RSS-CA-ToC's query: best-first search over the traversal tree's pairs by their certified
+// time-of-contact bounds (rssca_toc.h; ccd/README.md, "RSS-CA-ToC").
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "ccd/distance_query.h"
+#include "ccd/motion_bound.h"
+#include "ccd/rssca_toc.h"
+#include "node_pair_bound.h"
+
+namespace ccd {
+namespace {
+
+constexpr double kNever = std::numeric_limits<double>::infinity();
+
+using TimedPair = RssCaToc::TimedPair;
+
+// The earliest time on top of the heap.
+bool later(const TimedPair& p, const TimedPair& q) { return p.time > q.time; }
+
+class TocSearch {
+ public:
+  struct Contact {
+    std::int32_t slot_a = -1, slot_b = -1;
+    ClosestPoints points{kNever, Vec3::Zero(), Vec3::Zero()};
+  };
+
+  TocSearch(const RssBvh& moving, const RssBvh& fixed, const RssCaTocOptions& options, const LinearMotion& motion,
+            double threshold, std::vector<TimedPair>& queue, std::vector<TimedPair>& stack, CcdResult& result)
+      : a_(moving), b_(fixed), options_(options), motion_(motion),
+        velocity_{motion.linear_velocity(), motion.angular_velocity()}, threshold_(threshold),
+        clearance_(options.contact_margin * threshold), queue_(queue), stack_(stack), result_(result) {}
+
+  // The earliest time at which a triangle pair is within the threshold, every pair having
+  // kept the clearance before it; false when there is none in [0, 1] (or the search gave up).
+  bool run(double start, double* toc, Contact* contact) {
+    queue_.clear();
+    queue_.push_back({start, 0, 0});
+    QueryStats& stats = result_.stats;
+    while (!queue_.empty()) {
+      std::pop_heap(queue_.begin(), queue_.end(), later);
+      const TimedPair next = queue_.back();
+      queue_.pop_back();
+      ++stats.iterations[2];
+      now_ = next.time;
+      pose_ = motion_.at(now_);
+      // Every pair below `next` is looked at now, at next.time: the earliest of all.
+      stack_.clear();
+      stack_.push_back(next);
+      while (!stack_.empty()) {
+        const TimedPair p = stack_.back();
+        stack_.pop_back();
+        if (stats.bv_tests + stats.tri_tests >= options_.max_evaluations) {
+          result_.status = QueryStatus::iteration_limit;
+          return false;
+        }
+        if (p.a < 0 ? triangle_pair(~p.a, p.b, contact) : node_pair(p.a, p.b)) {
+          *toc = now_;
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+ private:
+  // Splits a close pair, advances a far one. Never a contact by itself.
+  bool node_pair(std::int32_t ia, std::int32_t ib) {
+    ++result_.stats.bv_tests;
+    const RssNode& na = a_.node(ia);
+    const RssNode& nb = b_.node(ib);
+    const double split_distance = std::max(threshold_, options_.split_ratio * (na.sphere_radius() + nb.sphere_radius()));
+    Vec3 center_a;
+    const ClosestPoints bound = node_pair_bound(na, nb, pose_, split_distance, options_.exact_rss, &center_a);
+    if (bound.distance > split_distance) {
+      advance(ia, ib, bound, center_a, na.sphere_radius(), na.radius_bound);
+      return false;
+    }
+    if (na.is_leaf() && nb.is_leaf()) {  // the BVTT's leaves: one triangle pair each
+      for (std::int32_t sa = na.first; sa < na.first + na.count; ++sa)
+        for (std::int32_t sb = nb.first; sb < nb.first + nb.count; ++sb) stack_.push_back({now_, ~sa, sb});
+      return false;
+    }
+    // Split the larger volume (as PQP), the child pair nearer the moving side's centre last
+    // so it is looked at first.
+    const bool split_a = !na.is_leaf() && (nb.is_leaf() || node_size(na) >= node_size(nb));
+    if (split_a) {
+      stack_.push_back({now_, na.first + 1, ib});
+      stack_.push_back({now_, na.first, ib});
+    } else {
+      stack_.push_back({now_, ia, nb.first + 1});
+      stack_.push_back({now_, ia, nb.first});
+    }
+    return false;
+  }
+
+  // The exact distance of a close triangle pair: a contact when it is within the threshold.
+  bool triangle_pair(std::int32_t sa, std::int32_t sb, Contact* contact) {
+    const auto& ta = a_.slot_triangle(sa);
+    const auto& tb = b_.slot_triangle(sb);
+    const Triangle tri_a{{pose_.apply(a_.vertex(ta[0])), pose_.apply(a_.vertex(ta[1])), pose_.apply(a_.vertex(ta[2]))}};
+    const Triangle tri_b{{b_.vertex(tb[0]), b_.vertex(tb[1]), b_.vertex(tb[2])}};
+    const double radius_bound = std::sqrt(std::max(
+        {a_.vertex(ta[0]).squaredNorm(), a_.vertex(ta[1]).squaredNorm(), a_.vertex(ta[2]).squaredNorm()}));
+    Vec3 center_a, center_b;
+    double ra, rb;
+    triangle_sphere(tri_a, &center_a, &ra);
+    triangle_sphere(tri_b, &center_b, &rb);
+    const Vec3 between = center_b - center_a;
+    const double length = between.norm();
+    const double split_distance = std::max(threshold_, options_.split_ratio * (ra + rb));
+    if (length - ra - rb > split_distance) {  // far: the spheres' bound is step enough
+      advance(~sa, sb, slab_bound(center_a, between / length, length - ra - rb, ra), center_a, ra, radius_bound);
+      return false;
+    }
+    ++result_.stats.tri_tests;
+    const ClosestPoints c = triangle_distance(tri_a, tri_b);
+    if (c.distance <= threshold_) {
+      contact->slot_a = sa;
+      contact->slot_b = sb;
+      contact->points = c;
+      return true;
+    }
+    advance(~sa, sb, c, center_a, ra, radius_bound);
+    return false;
+  }
+
+  // Queues a pair farther apart than the threshold at the end of its conservative step:
+  // `bound` is a slab between two convex sets holding its sides, the moving side lies
+  // within `radius` of `center_a` and within `radius_bound` of the model origin.
+  void advance(std::int32_t a, std::int32_t b, const ClosestPoints& bound, const Vec3& center_a, double radius,
+               double radius_bound) {
+    if (now_ >= 1.0) return;  // t = 1 evaluated: farther than the threshold at the end
+    const Vec3 n = (bound.point_b - bound.point_a) / bound.distance;
+    const Vec3 center_offset = center_a - pose_.translation;
+    auto step = [&](double room) {
+      if (!options_.directional) {
+        const double rate = motion_bound_undirected(velocity_, radius_bound);
+        return rate > 0.0 ? room / rate : kNever;
+      }
+      double s = step_directional(velocity_, n, radius_bound, room);
+      if (options_.center_bound) s = std::max(s, step_about_center(velocity_, n, center_offset, radius, room));
+      return s;
+    };
+    const double next = now_ + step(bound.distance - clearance_);
+    if (next < 1.0) {
+      queue_.push_back({next, a, b});
+      std::push_heap(queue_.begin(), queue_.end(), later);
+      return;
+    }
+    // Clear of the clearance to the end; evaluated at t = 1 unless it cannot even reach
+    // the threshold by then.
+    if (now_ + step(bound.distance - threshold_) >= 1.0) return;
+    queue_.push_back({1.0, a, b});
+    std::push_heap(queue_.begin(), queue_.end(), later);
+  }
+
+  static double node_size(const RssNode& n) { return n.length[0] + n.length[1] + 2.0f * n.radius; }
+
+  const RssBvh& a_;
+  const RssBvh& b_;
+  const RssCaTocOptions& options_;
+  const LinearMotion& motion_;
+  const RelativeVelocity velocity_;
+  const double threshold_;
+  const double clearance_;
+  std::vector<TimedPair>& queue_;
+  std::vector<TimedPair>& stack_;
+  CcdResult& result_;
+  double now_ = 0.0;
+  Pose pose_;
+};
+
+}  // namespace
+
+CcdResult RssCaToc::query(const CcdQuery& query) {
+  if (!(query.threshold > 0.0) || !std::isfinite(query.threshold))
+    throw std::invalid_argument("rssca-toc: the distance threshold must be positive and finite");
+  CcdResult result;
+  const LinearMotion motion = query.moving.relative_to(query.fixed);
+  double start = 0.0;
+  if (options_.sphere_stage) {  // thesis eq. 3.2, as RSS-CA's stage 1
+    result.stats.iterations[0] = 1;
+    const double reach = moving_->origin_sphere_radius() + fixed_->sphere_radius() + query.threshold;
+    start = sphere_reach_time(motion.start.translation - fixed_->sphere_center(), motion.linear_velocity(), reach);
+    if (start > 1.0) return result;
+  }
+  TocSearch search(*moving_, *fixed_, options_, motion, query.threshold, queue_, stack_, result);
+  double toc = 1.0;
+  TocSearch::Contact contact;
+  if (!search.run(start, &toc, &contact)) return result;
+  // The pair found is within the threshold; report the closest pair at that time (a
+  // distance query that looks only for pairs closer than the one found).
+  const Pose at_toc = motion.at(toc);
+  const DistanceResult closest = distance_query(*moving_, *fixed_, at_toc, root_front(*moving_), kFullDepth,
+                                                feature_front_, nullptr, contact.points.distance);
+  result.stats.bv_tests += closest.bv_tests;
+  result.stats.tri_tests += closest.tri_tests;
+  result.collide = true;
+  result.toc = toc;
+  if (closest.tri_a >= 0) {
+    result.distance = closest.distance;
+    result.tri_moving = closest.tri_a;
+    result.tri_fixed = closest.tri_b;
+    result.point_moving = query.fixed.apply(closest.point_a);
+    result.point_fixed = query.fixed.apply(closest.point_b);
+  } else {
+    result.distance = contact.points.distance;
+    result.tri_moving = moving_->slot_triangle_id(contact.slot_a);
+    result.tri_fixed = fixed_->slot_triangle_id(contact.slot_b);
+    result.point_moving = query.fixed.apply(contact.points.point_a);
+    result.point_fixed = query.fixed.apply(contact.points.point_b);
+  }
+  return result;
+}
+
+}  // namespace ccd
