@@ -30,7 +30,7 @@ RssCaToc::RssCaToc(const Mesh& moving, const Mesh& fixed, const RssCaTocOptions&
       options_(options) {}
 
 std::size_t RssCaToc::memory_bytes() const {
-  return moving_->memory_bytes() + (queue_.capacity() + stack_.capacity()) * sizeof(TimedPair) +
+  return moving_->memory_bytes() + queue_.capacity() * sizeof(TimedPair) + stack_.capacity() * sizeof(EvaluatedPair) +
          feature_front_.capacity() * sizeof(FrontNode);
 }
 

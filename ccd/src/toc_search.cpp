@@ -16,6 +16,7 @@ namespace {
 constexpr double kNever = std::numeric_limits<double>::infinity();
 
 using TimedPair = RssCaToc::TimedPair;
+using Evaluated = RssCaToc::EvaluatedPair;
 
 // The earliest time on top of the heap.
 bool later(const TimedPair& p, const TimedPair& q) { return p.time > q.time; }
@@ -28,7 +29,7 @@ class TocSearch {
   };
 
   TocSearch(const RssBvh& moving, const RssBvh& fixed, const RssCaTocOptions& options, const LinearMotion& motion,
-            double threshold, std::vector<TimedPair>& queue, std::vector<TimedPair>& stack, CcdResult& result)
+            double threshold, std::vector<TimedPair>& queue, std::vector<Evaluated>& stack, CcdResult& result)
       : a_(moving), b_(fixed), options_(options), motion_(motion),
         velocity_{motion.linear_velocity(), motion.angular_velocity()}, threshold_(threshold),
         clearance_(options.contact_margin * threshold), queue_(queue), stack_(stack), result_(result) {}
@@ -46,19 +47,27 @@ class TocSearch {
       ++stats.iterations[2];
       now_ = next.time;
       pose_ = motion_.at(now_);
-      // Every pair below `next` is looked at now, at next.time: the earliest of all.
+      // Every pair below `next` is looked at now, at next.time: the earliest of all. Depth
+      // first, the nearer child first, so a contact below is reached early.
       stack_.clear();
-      stack_.push_back(next);
+      stack_.push_back(evaluate(next.a, next.b));
       while (!stack_.empty()) {
-        const TimedPair p = stack_.back();
-        stack_.pop_back();
         if (stats.bv_tests + stats.tri_tests >= options_.max_evaluations) {
           result_.status = QueryStatus::iteration_limit;
           return false;
         }
-        if (p.a < 0 ? triangle_pair(~p.a, p.b, contact) : node_pair(p.a, p.b)) {
+        const Evaluated e = stack_.back();
+        stack_.pop_back();
+        if (e.bound.distance > e.split_distance) {
+          advance(e);
+        } else if (e.a < 0) {  // a triangle pair, exactly: within the threshold
+          contact->slot_a = ~e.a;
+          contact->slot_b = e.b;
+          contact->points = e.bound;
           *toc = now_;
           return true;
+        } else {
+          split(e.a, e.b);
         }
       }
     }
@@ -66,94 +75,89 @@ class TocSearch {
   }
 
  private:
-  // Splits a close pair, advances a far one. Never a contact by itself.
-  bool node_pair(std::int32_t ia, std::int32_t ib) {
+  Evaluated evaluate(std::int32_t a, std::int32_t b) {
+    return a < 0 ? triangle_pair(~a, b) : node_pair(a, b);
+  }
+
+  Evaluated node_pair(std::int32_t ia, std::int32_t ib) {
     ++result_.stats.bv_tests;
     const RssNode& na = a_.node(ia);
     const RssNode& nb = b_.node(ib);
-    const double split_distance = std::max(threshold_, options_.split_ratio * (na.sphere_radius() + nb.sphere_radius()));
-    Vec3 center_a;
-    const ClosestPoints bound = node_pair_bound(na, nb, pose_, split_distance, options_.exact_rss, &center_a);
-    if (bound.distance > split_distance) {
-      advance(ia, ib, bound, center_a, na.sphere_radius(), na.radius_bound);
-      return false;
-    }
-    if (na.is_leaf() && nb.is_leaf()) {  // the BVTT's leaves: one triangle pair each
-      for (std::int32_t sa = na.first; sa < na.first + na.count; ++sa)
-        for (std::int32_t sb = nb.first; sb < nb.first + nb.count; ++sb) stack_.push_back({now_, ~sa, sb});
-      return false;
-    }
-    // Split the larger volume (as PQP), the child pair nearer the moving side's centre last
-    // so it is looked at first.
-    const bool split_a = !na.is_leaf() && (nb.is_leaf() || node_size(na) >= node_size(nb));
-    if (split_a) {
-      stack_.push_back({now_, na.first + 1, ib});
-      stack_.push_back({now_, na.first, ib});
-    } else {
-      stack_.push_back({now_, ia, nb.first + 1});
-      stack_.push_back({now_, ia, nb.first});
-    }
-    return false;
+    Evaluated e{ia, ib, {}, Vec3::Zero(), na.sphere_radius(), na.radius_bound,
+                std::max(threshold_, options_.split_ratio * (na.sphere_radius() + nb.sphere_radius()))};
+    e.bound = node_pair_bound(na, nb, pose_, e.split_distance, options_.exact_rss, &e.center_a);
+    return e;
   }
 
-  // The exact distance of a close triangle pair: a contact when it is within the threshold.
-  bool triangle_pair(std::int32_t sa, std::int32_t sb, Contact* contact) {
+  // Close, a triangle pair's bound is its exact distance; far, its spheres'.
+  Evaluated triangle_pair(std::int32_t sa, std::int32_t sb) {
     const auto& ta = a_.slot_triangle(sa);
     const auto& tb = b_.slot_triangle(sb);
     const Triangle tri_a{{pose_.apply(a_.vertex(ta[0])), pose_.apply(a_.vertex(ta[1])), pose_.apply(a_.vertex(ta[2]))}};
     const Triangle tri_b{{b_.vertex(tb[0]), b_.vertex(tb[1]), b_.vertex(tb[2])}};
-    const double radius_bound = std::sqrt(std::max(
+    Evaluated e{~sa, sb, {}, Vec3::Zero(), 0.0, 0.0, 0.0};
+    e.radius_bound = std::sqrt(std::max(
         {a_.vertex(ta[0]).squaredNorm(), a_.vertex(ta[1]).squaredNorm(), a_.vertex(ta[2]).squaredNorm()}));
-    Vec3 center_a, center_b;
-    double ra, rb;
-    triangle_sphere(tri_a, &center_a, &ra);
+    Vec3 center_b;
+    double rb;
+    triangle_sphere(tri_a, &e.center_a, &e.radius);
     triangle_sphere(tri_b, &center_b, &rb);
-    const Vec3 between = center_b - center_a;
+    const Vec3 between = center_b - e.center_a;
     const double length = between.norm();
-    const double split_distance = std::max(threshold_, options_.split_ratio * (ra + rb));
-    if (length - ra - rb > split_distance) {  // far: the spheres' bound is step enough
-      advance(~sa, sb, slab_bound(center_a, between / length, length - ra - rb, ra), center_a, ra, radius_bound);
-      return false;
+    const double far = std::max(threshold_, options_.split_ratio * (e.radius + rb));
+    if (length - e.radius - rb > far) {
+      e.bound = slab_bound(e.center_a, between / length, length - e.radius - rb, e.radius);
+      e.split_distance = far;
+      return e;
     }
     ++result_.stats.tri_tests;
-    const ClosestPoints c = triangle_distance(tri_a, tri_b);
-    if (c.distance <= threshold_) {
-      contact->slot_a = sa;
-      contact->slot_b = sb;
-      contact->points = c;
-      return true;
-    }
-    advance(~sa, sb, c, center_a, ra, radius_bound);
-    return false;
+    e.bound = triangle_distance(tri_a, tri_b);
+    e.split_distance = threshold_;
+    return e;
   }
 
-  // Queues a pair farther apart than the threshold at the end of its conservative step:
-  // `bound` is a slab between two convex sets holding its sides, the moving side lies
-  // within `radius` of `center_a` and within `radius_bound` of the model origin.
-  void advance(std::int32_t a, std::int32_t b, const ClosestPoints& bound, const Vec3& center_a, double radius,
-               double radius_bound) {
+  // Evaluates a close pair's children now and stacks them, the nearer on top.
+  void split(std::int32_t ia, std::int32_t ib) {
+    const RssNode& na = a_.node(ia);
+    const RssNode& nb = b_.node(ib);
+    if (na.is_leaf() && nb.is_leaf()) {  // the BVTT's leaves: one triangle pair each
+      for (std::int32_t sa = na.first; sa < na.first + na.count; ++sa)
+        for (std::int32_t sb = nb.first; sb < nb.first + nb.count; ++sb) stack_.push_back(triangle_pair(sa, sb));
+      return;
+    }
+    // Split the larger volume (as PQP).
+    const bool split_a = !na.is_leaf() && (nb.is_leaf() || node_size(na) >= node_size(nb));
+    Evaluated first = split_a ? node_pair(na.first, ib) : node_pair(ia, nb.first);
+    Evaluated second = split_a ? node_pair(na.first + 1, ib) : node_pair(ia, nb.first + 1);
+    if (first.bound.distance < second.bound.distance) std::swap(first, second);
+    stack_.push_back(first);
+    stack_.push_back(second);
+  }
+
+  // Queues a pair farther apart than the threshold at the end of its conservative step.
+  void advance(const Evaluated& e) {
     if (now_ >= 1.0) return;  // t = 1 evaluated: farther than the threshold at the end
-    const Vec3 n = (bound.point_b - bound.point_a) / bound.distance;
-    const Vec3 center_offset = center_a - pose_.translation;
+    const Vec3 n = (e.bound.point_b - e.bound.point_a) / e.bound.distance;
+    const Vec3 center_offset = e.center_a - pose_.translation;
     auto step = [&](double room) {
       if (!options_.directional) {
-        const double rate = motion_bound_undirected(velocity_, radius_bound);
+        const double rate = motion_bound_undirected(velocity_, e.radius_bound);
         return rate > 0.0 ? room / rate : kNever;
       }
-      double s = step_directional(velocity_, n, radius_bound, room);
-      if (options_.center_bound) s = std::max(s, step_about_center(velocity_, n, center_offset, radius, room));
+      double s = step_directional(velocity_, n, e.radius_bound, room);
+      if (options_.center_bound) s = std::max(s, step_about_center(velocity_, n, center_offset, e.radius, room));
       return s;
     };
-    const double next = now_ + step(bound.distance - clearance_);
+    const double next = now_ + step(e.bound.distance - clearance_);
     if (next < 1.0) {
-      queue_.push_back({next, a, b});
+      queue_.push_back({next, e.a, e.b});
       std::push_heap(queue_.begin(), queue_.end(), later);
       return;
     }
     // Clear of the clearance to the end; evaluated at t = 1 unless it cannot even reach
     // the threshold by then.
-    if (now_ + step(bound.distance - threshold_) >= 1.0) return;
-    queue_.push_back({1.0, a, b});
+    if (now_ + step(e.bound.distance - threshold_) >= 1.0) return;
+    queue_.push_back({1.0, e.a, e.b});
     std::push_heap(queue_.begin(), queue_.end(), later);
   }
 
@@ -167,7 +171,7 @@ class TocSearch {
   const double threshold_;
   const double clearance_;
   std::vector<TimedPair>& queue_;
-  std::vector<TimedPair>& stack_;
+  std::vector<Evaluated>& stack_;
   CcdResult& result_;
   double now_ = 0.0;
   Pose pose_;

@@ -17,6 +17,7 @@
 #include "ccd/bvh.h"
 #include "ccd/front_list.h"
 #include "ccd/method.h"
+#include "ccd/segment_distance.h"
 
 namespace ccd {
 
@@ -25,11 +26,11 @@ struct RssCaTocOptions {
   bool sphere_stage = true;    // the search starts when the bounding spheres come within reach (thesis 3.3)
   bool directional = true;     // eq. 3.4 for every pair; off: eq. 3.5 with the pair's own radius
   bool center_bound = true;    // also the bound about the moving side's own centre (motion_bound.h)
-  bool exact_rss = true;       // the exact RSS distance where the cheap bounds would split a pair
+  bool exact_rss = false;      // the exact RSS distance where the cheap bounds would split a pair
   // A pair closer than split_ratio * (the sum of its two bounding-sphere radii) is split,
   // a farther one advanced: far from each other, two children are no closer than their
   // parents, so splitting would only double the work.
-  double split_ratio = 1.0;
+  double split_ratio = 0.1;
   // Steps keep every pair contact_margin * threshold apart, so the models never touch
   // before the reported time and a motion whose distance reaches that clearance is never
   // stepped over (ccd/README.md).
@@ -60,6 +61,18 @@ class RssCaToc final : public CcdMethod {
     double time;
     std::int32_t a, b;
   };
+  // A pair's bound at the time being looked at: a slab between convex sets holding its
+  // sides, the moving side within `radius` of `center_a` and within `radius_bound` of the
+  // model origin.
+  struct EvaluatedPair {
+    std::int32_t a, b;  // as TimedPair
+    ClosestPoints bound;
+    Vec3 center_a;
+    double radius, radius_bound;
+    // Farther than this, the pair is advanced; closer, split (a node pair) or, for a
+    // triangle pair whose bound is then its exact distance, a contact.
+    double split_distance;
+  };
 
  private:
   std::shared_ptr<const RssBvh> moving_;
@@ -67,7 +80,7 @@ class RssCaToc final : public CcdMethod {
   RssCaTocOptions options_;
   // Kept between queries so a warm query allocates nothing.
   std::vector<TimedPair> queue_;  // a binary heap, earliest time on top
-  std::vector<TimedPair> stack_;  // pairs looked at within one time
+  std::vector<EvaluatedPair> stack_;  // pairs looked at within one time
   FrontList feature_front_;       // the closest-features query at the contact time
 };
 
