@@ -1,5 +1,6 @@
 add_library(ccd
   src/mesh_load.cpp
+  src/mesh_read_text.cpp
   src/mesh_normalize.cpp
   src/motion.cpp
   src/segment_distance.cpp

@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "ccd/mesh.h"
+#include "mesh_read_text.h"
 
 namespace ccd {
 namespace {
@@ -46,19 +47,28 @@ Mesh load_mesh(const std::string& path) {
     std::ifstream probe(path, std::ios::binary);
     if (!probe) throw InputError(path + ": cannot open mesh file (" + std::strerror(errno) + ")");
   }
+  Mesh mesh;
+  mesh.name = file_name(path);
+  try {
+    if (read_text_mesh(path, mesh)) {
+      validate_mesh(mesh);
+      return mesh;
+    }
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    throw InputError(what.rfind(path, 0) == 0 ? what : path + ": " + what);
+  }
   Assimp::Importer importer;
   // Only positions matter: dropping normals and texture coordinates lets assimp share
   // vertices that the file shares (or that are bit-identical) without moving any of them.
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
                                                           aiComponent_COLORS | aiComponent_TEXCOORDS);
-  // Single precision is what assimp stores; the meshes of the suite are given to ~7 digits.
+  // Single precision is what assimp stores: exact for binary formats of floats.
   const aiScene* scene = importer.ReadFile(
       path, aiProcess_Triangulate | aiProcess_RemoveComponent | aiProcess_JoinIdenticalVertices);
   if (scene == nullptr || scene->mRootNode == nullptr)
     throw InputError(path + ": cannot read mesh (" + importer.GetErrorString() + ")");
 
-  Mesh mesh;
-  mesh.name = file_name(path);
   append_node(*scene, *scene->mRootNode, aiMatrix4x4(), mesh);
   try {
     validate_mesh(mesh);

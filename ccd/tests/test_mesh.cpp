@@ -143,14 +143,45 @@ TEST_F(MeshFiles, DegenerateTrianglesAreKeptAndCounted) {
   EXPECT_GT(m.memory_bytes(), 0u);
 }
 
-TEST_F(MeshFiles, CoordinatesAreKeptToSinglePrecision) {
-  const Mesh m = ccd::load_mesh(write("coords.obj", "v 0.1 -2.5 1e-3\nv 12345.678 0 7\nv -3 4.25 -0.001\nf 1 2 3\n"));
-  ASSERT_EQ(m.triangle_count(), 1u);
-  const Vec3 expected[3] = {Vec3(0.1, -2.5, 1e-3), Vec3(12345.678, 0, 7), Vec3(-3, 4.25, -0.001)};
-  for (int k = 0; k < 3; ++k) {
-    const Vec3& x = m.vertices[m.triangles[0][k]];
-    EXPECT_LE((x - expected[k]).norm(), 1e-6 * (1.0 + expected[k].norm())) << "vertex " << k;
+TEST_F(MeshFiles, TextCoordinatesAreReadInDoublePrecision) {
+  // 0.1000000001 and 1e-3 + 1e-12 are no floats: single precision would move them by 1e-9
+  // and more (issue: a contact at 0.9998 thresholds that is 1.0008 on the decimal model).
+  const Vec3 expected[3] = {Vec3(0.1000000001, -2.5, 1e-3 + 1e-12), Vec3(12345.678, 0, 7), Vec3(-3, 4.25, -0.001)};
+  const std::string obj = "v 0.1000000001 -2.5 0.001000000001\nv 12345.678 0 7\nv -3 4.25 -0.001\nf 1 2 3\n";
+  const std::string ply =
+      "ply\nformat ascii 1.0\ncomment extra properties around x y z\nelement vertex 3\nproperty float confidence\n"
+      "property float x\nproperty float y\nproperty float z\nproperty float intensity\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "7 0.1000000001 -2.5 0.001000000001 1\n7 12345.678 0 7 1\n7 -3 4.25 -0.001 1\n3 0 1 2\n";
+  for (const std::string& path : {write("coords.obj", obj), write("coords.ply", ply)}) {
+    const Mesh m = ccd::load_mesh(path);
+    ASSERT_EQ(m.triangle_count(), 1u) << path;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& x = m.vertices[m.triangles[0][k]];
+      EXPECT_LE((x - expected[k]).norm(), 1e-15 * (1.0 + expected[k].norm())) << path << " vertex " << k;
+    }
   }
+}
+
+TEST_F(MeshFiles, ObjIndicesInEveryForm) {
+  // v/vt/vn corners, negative (relative) indices, and a quad as a fan of two triangles.
+  const Mesh m = ccd::load_mesh(write("forms.obj",
+                                      "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\n"
+                                      "f 1/1/1 2/1/1 3/1/1\nf -4//1 -2//1 -1//1\nf 1 2 3 4\n"));
+  ASSERT_EQ(m.triangle_count(), 4u);
+  EXPECT_EQ(m.triangles[1], (std::array<std::int32_t, 3>{0, 2, 3}));
+  EXPECT_EQ(m.triangles[2], (std::array<std::int32_t, 3>{0, 1, 2}));
+  EXPECT_EQ(m.triangles[3], (std::array<std::int32_t, 3>{0, 2, 3}));
+}
+
+TEST_F(MeshFiles, MalformedTextFilesNameTheLine) {
+  expect_input_error(write("bad-number.obj", "v 0 0 0\nv 1 x 0\nv 0 1 0\nf 1 2 3\n"), "line 2");
+  expect_input_error(write("bad-index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n"), "out of range");
+  expect_input_error(write("short.ply",
+                           "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                           "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                           "0 0 0\n1 0 0\n"),
+                     "ends inside");
 }
 
 TEST_F(MeshFiles, OtherFormatsLoad) {
