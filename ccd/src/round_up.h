@@ -11,4 +11,10 @@ inline float round_up(double x) {
   return static_cast<double>(f) >= x ? f : std::nextafter(f, INFINITY);
 }
 
+// The greatest float <= x: stored distance bounds stay bounds after rounding.
+inline float round_down(double x) {
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) <= x ? f : std::nextafter(f, -INFINITY);
+}
+
 }  // namespace ccd

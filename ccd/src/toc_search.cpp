@@ -9,6 +9,7 @@
 #include "ccd/motion_bound.h"
 #include "ccd/rssca_toc.h"
 #include "node_pair_bound.h"
+#include "round_up.h"
 
 namespace ccd {
 namespace {
@@ -38,7 +39,7 @@ class TocSearch {
   // kept the clearance before it; false when there is none in [0, 1] (or the search gave up).
   bool run(double start, double* toc, Contact* contact) {
     queue_.clear();
-    queue_.push_back({start, 0, 0});
+    queue_.push_back({start, start, 0.0f, 0, 0});
     QueryStats& stats = result_.stats;
     while (!queue_.empty()) {
       std::pop_heap(queue_.begin(), queue_.end(), later);
@@ -65,6 +66,7 @@ class TocSearch {
           contact->slot_b = e.b;
           contact->points = e.bound;
           *toc = now_;
+          stack_.push_back(e);
           return true;
         } else {
           split(e.a, e.b);
@@ -74,7 +76,31 @@ class TocSearch {
     return false;
   }
 
+  // What is left of the search at the contact time that can still be closer than
+  // `cutoff`: the pairs of the contact time itself, and each waiting pair whose bound when
+  // last evaluated, aged by eq. 3.5 to now, does not exceed it (FrontAging's argument).
+  // Every other triangle pair lies below a pair left out, or was dropped (farther than the
+  // threshold to the end), so a distance query from this front finds the closest pair.
+  void remaining_front(double cutoff, FrontList& front) const {
+    front.clear();
+    auto add = [&](std::int32_t a, std::int32_t b, double distance, double time) {
+      const bool triangles = a < 0;
+      const float radius_a = triangles ? round_up(triangle_radius_bound(~a)) : a_.node(a).radius_bound;
+      if (distance - motion_bound_undirected(velocity_, radius_a) * (now_ - time) > cutoff) return;
+      front.push_back({triangles ? ~a : a, b, triangles ? FrontNode::kTrianglePair : std::int16_t{0}, 0, radius_a,
+                       distance, Vec3::Zero(), time});
+    };
+    for (const TimedPair& p : queue_) add(p.a, p.b, p.distance, p.evaluated);
+    for (const Evaluated& e : stack_) add(e.a, e.b, e.bound.distance, now_);
+  }
+
  private:
+  double triangle_radius_bound(std::int32_t slot) const {
+    const auto& t = a_.slot_triangle(slot);
+    return std::sqrt(
+        std::max({a_.vertex(t[0]).squaredNorm(), a_.vertex(t[1]).squaredNorm(), a_.vertex(t[2]).squaredNorm()}));
+  }
+
   Evaluated evaluate(std::int32_t a, std::int32_t b) {
     return a < 0 ? triangle_pair(~a, b) : node_pair(a, b);
   }
@@ -96,8 +122,7 @@ class TocSearch {
     const Triangle tri_a{{pose_.apply(a_.vertex(ta[0])), pose_.apply(a_.vertex(ta[1])), pose_.apply(a_.vertex(ta[2]))}};
     const Triangle tri_b{{b_.vertex(tb[0]), b_.vertex(tb[1]), b_.vertex(tb[2])}};
     Evaluated e{~sa, sb, {}, Vec3::Zero(), 0.0, 0.0, 0.0};
-    e.radius_bound = std::sqrt(std::max(
-        {a_.vertex(ta[0]).squaredNorm(), a_.vertex(ta[1]).squaredNorm(), a_.vertex(ta[2]).squaredNorm()}));
+    e.radius_bound = triangle_radius_bound(sa);
     Vec3 center_b;
     double rb;
     triangle_sphere(tri_a, &e.center_a, &e.radius);
@@ -149,15 +174,16 @@ class TocSearch {
       return s;
     };
     const double next = now_ + step(e.bound.distance - clearance_);
+    const float distance = round_down(e.bound.distance);
     if (next < 1.0) {
-      queue_.push_back({next, e.a, e.b});
+      queue_.push_back({next, now_, distance, e.a, e.b});
       std::push_heap(queue_.begin(), queue_.end(), later);
       return;
     }
     // Clear of the clearance to the end; evaluated at t = 1 unless it cannot even reach
     // the threshold by then.
     if (now_ + step(e.bound.distance - threshold_) >= 1.0) return;
-    queue_.push_back({1.0, e.a, e.b});
+    queue_.push_back({1.0, now_, distance, e.a, e.b});
     std::push_heap(queue_.begin(), queue_.end(), later);
   }
 
@@ -195,10 +221,11 @@ CcdResult RssCaToc::query(const CcdQuery& query) {
   double toc = 1.0;
   TocSearch::Contact contact;
   if (!search.run(start, &toc, &contact)) return result;
-  // The pair found is within the threshold; report the closest pair at that time (a
-  // distance query that looks only for pairs closer than the one found).
-  const Pose at_toc = motion.at(toc);
-  const DistanceResult closest = distance_query(*moving_, *fixed_, at_toc, root_front(*moving_), kFullDepth,
+  // The pair found is within the threshold; report the closest pair at that time: a
+  // distance query from what is left of the search, looking only for pairs closer than the
+  // one found.
+  search.remaining_front(contact.points.distance, start_front_);
+  const DistanceResult closest = distance_query(*moving_, *fixed_, motion.at(toc), start_front_, kFullDepth,
                                                 feature_front_, nullptr, contact.points.distance);
   result.stats.bv_tests += closest.bv_tests;
   result.stats.tri_tests += closest.tri_tests;

@@ -30,7 +30,7 @@ struct RssCaTocOptions {
   // A pair closer than split_ratio * (the sum of its two bounding-sphere radii) is split,
   // a farther one advanced: far from each other, two children are no closer than their
   // parents, so splitting would only double the work.
-  double split_ratio = 0.1;
+  double split_ratio = 0.03;
   // Steps keep every pair contact_margin * threshold apart, so the models never touch
   // before the reported time and a motion whose distance reaches that clearance is never
   // stepped over (ccd/README.md).
@@ -55,10 +55,14 @@ class RssCaToc final : public CcdMethod {
   const RssBvh& moving_bvh() const { return *moving_; }
 
   // A pair of the traversal tree waiting at its certified time: every triangle pair below
-  // it stays farther apart than the clearance before `time`. Triangle pairs have a < 0
-  // (slot ~a of the moving model, slot b of the fixed one).
+  // it stays farther apart than the clearance before `time`. `distance` (rounded down) is
+  // the bound it had when last evaluated, at `evaluated`: the contact's features query
+  // ages it to skip the pair. Triangle pairs have a < 0 (slot ~a of the moving model,
+  // slot b of the fixed one).
   struct TimedPair {
     double time;
+    double evaluated;
+    float distance;
     std::int32_t a, b;
   };
   // A pair's bound at the time being looked at: a slab between convex sets holding its
@@ -81,7 +85,7 @@ class RssCaToc final : public CcdMethod {
   // Kept between queries so a warm query allocates nothing.
   std::vector<TimedPair> queue_;  // a binary heap, earliest time on top
   std::vector<EvaluatedPair> stack_;  // pairs looked at within one time
-  FrontList feature_front_;       // the closest-features query at the contact time
+  FrontList start_front_, feature_front_;  // the closest-features query at the contact time
 };
 
 }  // namespace ccd
