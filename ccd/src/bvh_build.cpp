@@ -120,10 +120,13 @@ class Builder {
 
 }  // namespace
 
+Mat3 RssNode::axes() const {
+  return Quat(orientation[0], orientation[1], orientation[2], orientation[3]).normalized().toRotationMatrix();
+}
+
 Rss RssNode::rss() const {
   Rss r;
-  const Quat q = Quat(orientation[0], orientation[1], orientation[2], orientation[3]).normalized();
-  r.axes = q.toRotationMatrix();
+  r.axes = axes();
   r.length[0] = length[0];
   r.length[1] = length[1];
   r.corner = Vec3(center[0], center[1], center[2]) - 0.5 * (r.length[0] * r.axes.col(0) + r.length[1] * r.axes.col(1));

@@ -17,21 +17,24 @@ ClosestPoints node_pair_bound(const RssNode& na, const RssNode& nb, const Pose& 
     const double length = between.norm();
     return slab_bound(ca, between / length, length - ra - rb, ra);
   }
-  const Rss a = na.rss().transformed(a_to_b.rotation, a_to_b.translation);
-  const Rss b = nb.rss();
+  // The axes alone for the gaps (the corner only for the exact distance), rebuilt as
+  // RssNode::rss() does, so the stored radius holds.
+  const Mat3 axes_a = a_to_b.rotation * na.axes();
+  const Mat3 axes_b = nb.axes();
   // Reach of a volume from its centre along unit axis n.
-  auto reach = [](const Rss& r, const Vec3& n) {
-    return 0.5 * (r.length[0] * std::abs(n.dot(r.axes.col(0))) + r.length[1] * std::abs(n.dot(r.axes.col(1)))) +
-           r.radius;
+  auto reach = [](const Mat3& axes, const RssNode& node, const Vec3& n) {
+    return 0.5 * (double(node.length[0]) * std::abs(n.dot(axes.col(0))) +
+                  double(node.length[1]) * std::abs(n.dot(axes.col(1)))) +
+           double(node.radius);
   };
-  const Vec3 axes[6] = {a.axes.col(2), b.axes.col(2), a.axes.col(0), a.axes.col(1), b.axes.col(0), b.axes.col(1)};
+  const Vec3 axes[6] = {axes_a.col(2), axes_b.col(2), axes_a.col(0), axes_a.col(1), axes_b.col(0), axes_b.col(1)};
   double best_gap = -INFINITY;
   Vec3 best_axis = Vec3::Zero();
   double best_reach = 0.0;
   for (const Vec3& n : axes) {
     const double along = n.dot(between);
-    const double reach_a = reach(a, n);
-    const double gap = std::abs(along) - reach_a - reach(b, n);
+    const double reach_a = reach(axes_a, na, n);
+    const double gap = std::abs(along) - reach_a - reach(axes_b, nb, n);
     if (gap > best_gap) {
       best_gap = gap;
       best_axis = along > 0.0 ? n : Vec3(-n);
@@ -42,6 +45,8 @@ ClosestPoints node_pair_bound(const RssNode& na, const RssNode& nb, const Pose& 
     if (best_gap <= 0.0) return {0.0, ca, ca};  // overlapping slabs: no bound, no direction
     return slab_bound(ca, best_axis, best_gap, best_reach);
   }
+  const Rss a = na.rss().transformed(a_to_b.rotation, a_to_b.translation);
+  const Rss b = nb.rss();
   return rss_distance(a, b);
 }
 

@@ -29,6 +29,8 @@ struct RssNode {
 
   bool is_leaf() const { return count > 0; }
   Rss rss() const;
+  // rss().axes alone: columns e0, e1, normal.
+  Mat3 axes() const;
   // A sphere about `center` that holds the whole volume: a cheap first test.
   double sphere_radius() const {
     return 0.5 * std::sqrt(double(length[0]) * length[0] + double(length[1]) * length[1]) + radius;
