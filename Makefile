@@ -40,7 +40,7 @@ DROP_METHODS ?= rssca,fcl-oriented,fast
 # Where the FAST-like keeps its offline preprocessing (baselines/fast/README.md).
 export FAST_CACHE_DIR ?= $(RESULTS_DIR)/cache/fast
 # Each target that writes results records what produced them: results/provenance/TARGET.json.
-PROVENANCE = mkdir -p $(RESULTS_DIR)/provenance && $(PYTHON) experiments/machine_info.py \
+PROVENANCE = mkdir -p $(RESULTS_DIR)/provenance && $(PYTHON) experiments/runners/machine_info.py \
   $(RESULTS_DIR)/provenance/$@.json --build-dir $(BUILD_DIR) --command "make $@$(if $(QUICK), QUICK=$(QUICK))"
 BENCH := $(BUILD_DIR)/bin/ccd-bench --models_dir=$(MODELS_DIR) --reference_dir=$(RESULTS_DIR)/reference \
          --min_time=$(MIN_TIME) $(BENCH_LIMIT)
@@ -73,14 +73,14 @@ build: $(BUILD_DIR)/CMakeCache.txt
 test: deps build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 	$(MAKE) --no-print-directory reproduce QUICK=1
-	$(PYTHON) experiments/check_results.py $(BUILD_DIR)/quick-results --frames 20
+	$(PYTHON) experiments/checks/check_results.py $(BUILD_DIR)/quick-results --frames 20
 	$(PYTHON) -m pytest -q analysis/tests
 
 # Every scenario from scratch: references, every method on every model, into RESULTS_DIR.
 reproduce: deps build
 	rm -rf $(RESULTS_DIR)/reference
 	mkdir -p $(RESULTS_DIR)
-	$(PYTHON) experiments/machine_info.py $(RESULTS_DIR)/machine.json --build-dir $(BUILD_DIR) \
+	$(PYTHON) experiments/runners/machine_info.py $(RESULTS_DIR)/machine.json --build-dir $(BUILD_DIR) \
 	  --command "make reproduce$(if $(QUICK), QUICK=$(QUICK))"
 	$(MAKE) --no-print-directory pieces
 	$(MAKE) --no-print-directory shoot
@@ -129,21 +129,21 @@ stability: build
 	$(PROVENANCE)
 	rm -rf $(RESULTS_DIR)/stability-cases
 	$(BUILD_DIR)/bin/ccd-stability-gen --out $(RESULTS_DIR)/stability-cases --reference --quiet
-	$(PYTHON) experiments/run_stability.py --build-dir $(BUILD_DIR) --cases $(RESULTS_DIR)/stability-cases \
+	$(PYTHON) experiments/runners/run_stability.py --build-dir $(BUILD_DIR) --cases $(RESULTS_DIR)/stability-cases \
 	  --out $(RESULTS_DIR)/stability.csv
 
-# Speed against accuracy (experiments/run_sweep.py): each method over its settings.
+# Speed against accuracy (experiments/runners/run_sweep.py): each method over its settings.
 .PHONY: sweep scaling
 sweep: build
 	$(PROVENANCE)
-	$(PYTHON) experiments/run_sweep.py --bench $(BUILD_DIR)/bin/ccd-bench --models-dir $(MODELS_DIR) \
+	$(PYTHON) experiments/runners/run_sweep.py --bench $(BUILD_DIR)/bin/ccd-bench --models-dir $(MODELS_DIR) \
 	  --frames $(SHOOT_FRAMES) --out-dir $(RESULTS_DIR) --models $(SWEEP_MODELS) $(SWEEP_ARGS)
 
-# How cost grows (experiments/run_scaling.py): one family at growing sizes, up to 1M triangles.
+# How cost grows (experiments/runners/run_scaling.py): one family at growing sizes, up to 1M triangles.
 # The generated models go into the build folder, not the repository.
 scaling: build
 	$(PROVENANCE)
-	$(PYTHON) experiments/run_scaling.py --bench $(BUILD_DIR)/bin/ccd-bench --models-dir $(MODELS_DIR) \
+	$(PYTHON) experiments/runners/run_scaling.py --bench $(BUILD_DIR)/bin/ccd-bench --models-dir $(MODELS_DIR) \
 	  --gen-models $(SHARED_DIR)/bench/gen_models.py --shoot-frames $(SHOOT_FRAMES) \
 	  --models-out $(BUILD_DIR)/scaling-models --out-dir $(RESULTS_DIR) $(SCALING_ARGS)
 
@@ -158,7 +158,7 @@ paper: plots
 	cd $(PAPER_DIR) && latexmk -pdf -interaction=nonstopmode -halt-on-error paper.tex
 
 check-results:
-	$(PYTHON) experiments/check_results.py $(RESULTS_DIR)
+	$(PYTHON) experiments/checks/check_results.py $(RESULTS_DIR)
 
 clean:
 	rm -rf $(BUILD_DIR)

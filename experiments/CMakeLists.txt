@@ -1,29 +1,30 @@
 # The scenarios' shared pieces: frames files and the registry of methods.
-add_library(experiments_common command_line.cpp frames.cpp method_registry.cpp model_pair.cpp output_file.cpp reference.cpp drop_scenario.cpp)
-target_include_directories(experiments_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(experiments_common lib/command_line.cpp lib/frames.cpp lib/method_registry.cpp lib/model_pair.cpp
+            lib/output_file.cpp lib/reference.cpp scenarios/drop_scenario.cpp)
+target_include_directories(experiments_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib ${CMAKE_CURRENT_SOURCE_DIR}/scenarios)
 target_link_libraries(experiments_common PUBLIC ccd PRIVATE nlohmann_json::nlohmann_json baselines_fcl baselines_fast)
 
-add_executable(ccd-query ccd_query.cpp)
+add_executable(ccd-query tools/ccd_query.cpp)
 target_link_libraries(ccd-query PRIVATE experiments_common)
 set_target_properties(ccd-query PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
-add_executable(ccd-drop ccd_drop.cpp)
+add_executable(ccd-drop tools/ccd_drop.cpp)
 target_link_libraries(ccd-drop PRIVATE experiments_common)
 set_target_properties(ccd-drop PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
-add_executable(ccd-reference ccd_reference.cpp)
+add_executable(ccd-reference tools/ccd_reference.cpp)
 target_link_libraries(ccd-reference PRIVATE experiments_common)
 set_target_properties(ccd-reference PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 if(CCD_BUILD_BENCHMARKS)
-  add_executable(ccd-bench ccd_bench.cpp)
+  add_executable(ccd-bench tools/ccd_bench.cpp)
   target_link_libraries(ccd-bench PRIVATE experiments_common benchmark::benchmark)
   set_target_properties(ccd-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endif()
 
 # The stability set (README.md, "Stability"): the case generator, and a ctest that runs it
 # and run_stability.py on every case for RSS-CA.
-add_executable(ccd-stability-gen ccd_stability_gen.cpp stability_cases.cpp)
+add_executable(ccd-stability-gen tools/ccd_stability_gen.cpp scenarios/stability_cases.cpp)
 target_link_libraries(ccd-stability-gen PRIVATE experiments_common)
 set_target_properties(ccd-stability-gen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
@@ -35,7 +36,7 @@ if(CCD_BUILD_TESTS)
   set_tests_properties(stability_generate PROPERTIES FIXTURES_SETUP stability_cases TIMEOUT 300)
   # RSS-CA fails no stability case, except by a clear refusal of bad input.
   add_test(NAME stability_rssca
-           COMMAND ${CCD_STABILITY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_stability.py
+           COMMAND ${CCD_STABILITY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/runners/run_stability.py
                    --build-dir ${PROJECT_BINARY_DIR} --cases ${stability_dir}/cases
                    --out ${stability_dir}/stability-rssca.csv --methods rssca --check)
   set_tests_properties(stability_rssca PROPERTIES FIXTURES_REQUIRED stability_cases TIMEOUT 900)

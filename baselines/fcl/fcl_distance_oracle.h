@@ -1,5 +1,5 @@
 // FCL's discrete distance and collision tests of two meshes at given poses, for the
-// suite's reference answers (experiments/reference.h). No FCL header here, so users need
+// suite's reference answers (experiments/lib/reference.h). No FCL header here, so users need
 // no FCL build flags.
 #pragma once
 
