@@ -13,6 +13,7 @@ namespace experiments {
 
 struct MethodEntry {
   std::string name;
+  std::string label;    // short display name for tables and figures (methods.csv)
   std::string summary;
   // Throws ccd::NotApplicable when the method does not apply to the models (with why),
   // std::invalid_argument for a bad setting.
@@ -22,6 +23,9 @@ struct MethodEntry {
 };
 
 const std::vector<MethodEntry>& method_registry();
+
+// methods.csv: `method,label,summary`, one row per method in registry order (csv_text fields).
+std::string methods_csv();
 
 // Throws std::invalid_argument for a name not in the registry (the message lists them).
 const MethodEntry& find_method(const std::string& name);

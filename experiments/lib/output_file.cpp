@@ -1,5 +1,6 @@
 #include "output_file.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -24,6 +25,11 @@ void write_whole_file(const std::string& path, const std::string& text) {
     }
   }
   if (std::rename(partial.c_str(), path.c_str()) != 0) throw ccd::InputError(path + ": cannot write");
+}
+
+std::string csv_text(std::string text) {
+  std::replace(text.begin(), text.end(), ',', ';');
+  return text;
 }
 
 }  // namespace experiments

@@ -10,4 +10,7 @@ namespace experiments {
 // standard output. Throws ccd::InputError naming the path when it cannot be written.
 void write_whole_file(const std::string& path, const std::string& text);
 
+// Free text in a CSV field: the suite's CSVs quote nothing, so commas become semicolons.
+std::string csv_text(std::string text);
+
 }  // namespace experiments

@@ -21,9 +21,11 @@ namespace {
 constexpr const char* kUsage = R"(usage: ccd-query --moving A.obj [--fixed B.obj] --frames FILE.json --csv OUT.csv
                  [--method NAME] [--threshold X] [--no-normalize] [--set KEY=VALUE]...
                  [--repeat N] [--limit N] [--quiet]
+       ccd-query --list-methods [--csv methods.csv]
 
 Runs one CCD method over every frame of a frames file (format: scenario.md).
-  --method NAME     method to run (default rssca); --list-methods shows them all
+  --method NAME     method to run (default rssca); --list-methods shows them all (name, tab,
+                    summary), --list-methods --csv FILE writes methods.csv (method,label,summary)
   --moving FILE     the moving model (any format assimp reads)
   --fixed FILE      the fixed model (default: the moving one, as in the shoot scenario)
   --frames FILE     frames JSON
@@ -40,7 +42,7 @@ Exit status: 0 done, 2 bad usage or input, 3 the method does not apply to the mo
 struct Options {
   std::string method = "rssca", moving, fixed, frames, csv;
   double threshold = -1.0;
-  bool normalize = true, quiet = false;
+  bool normalize = true, quiet = false, list_methods = false;
   ccd::MethodSettings settings;
   int repeat = 1;
   long limit = -1;
@@ -63,10 +65,8 @@ Options parse(int argc, char** argv) {
       if (flag == "--help" || flag == "-h") {
         std::cout << kUsage;
         std::exit(0);
-      } else if (flag == "--list-methods") {
-        for (const auto& m : experiments::method_registry()) std::cout << m.name << "\t" << m.summary << "\n";
-        std::exit(0);
-      } else if (flag == "--method") o.method = value();
+      } else if (flag == "--list-methods") o.list_methods = true;
+      else if (flag == "--method") o.method = value();
       else if (flag == "--moving") o.moving = value();
       else if (flag == "--fixed") o.fixed = value();
       else if (flag == "--frames") o.frames = value();
@@ -85,6 +85,18 @@ Options parse(int argc, char** argv) {
     }
   } catch (const std::invalid_argument& e) {
     usage_error(e.what());
+  }
+  if (o.list_methods) {
+    if (o.csv.empty())
+      for (const auto& m : experiments::method_registry()) std::cout << m.name << "\t" << m.summary << "\n";
+    else
+      try {
+        experiments::write_whole_file(o.csv, experiments::methods_csv());
+      } catch (const ccd::InputError& e) {
+        std::cerr << "ccd-query: " << e.what() << "\n";
+        std::exit(2);
+      }
+    std::exit(0);
   }
   if (o.moving.empty()) usage_error("--moving is required");
   if (o.frames.empty()) usage_error("--frames is required");
