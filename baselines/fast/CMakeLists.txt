@@ -13,6 +13,7 @@ add_library(baselines_fast
 )
 target_include_directories(baselines_fast PUBLIC include)
 target_link_libraries(baselines_fast PUBLIC ccd PRIVATE Qhull::qhull_r)
+set_property(GLOBAL APPEND PROPERTY CCD_METHOD_LIBRARIES baselines_fast)
 
 add_executable(fast-decompose tools/fast_decompose.cpp)
 target_link_libraries(fast-decompose PRIVATE baselines_fast)

@@ -15,6 +15,7 @@ add_library(baselines_fcl fcl_model.cpp fcl_motion.cpp fcl_ca.cpp fcl_distance_o
 target_include_directories(baselines_fcl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(baselines_fcl PRIVATE ${FCL_EIGEN_ABI_DEFINITIONS})
 target_link_libraries(baselines_fcl PUBLIC ccd PRIVATE fcl)
+set_property(GLOBAL APPEND PROPERTY CCD_METHOD_LIBRARIES baselines_fcl)
 
 if(CCD_BUILD_TESTS)
   add_subdirectory(tests)
