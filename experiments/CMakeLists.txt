@@ -1,8 +1,13 @@
-# The scenarios' shared pieces: frames files and the registry of methods.
+# Python (standard library only) for the checks and runners the tools call (ccd-bench --goals, ctest).
+set(CCD_PYTHON /usr/bin/python3 CACHE FILEPATH "Python (standard library only) for experiments/runners and checks")
+
+# The scenarios' shared pieces: frames files and the registry of methods, linked with every
+# method library a folder under baselines/ put on the global property CCD_METHOD_LIBRARIES.
+get_property(method_libraries GLOBAL PROPERTY CCD_METHOD_LIBRARIES)
 add_library(experiments_common lib/command_line.cpp lib/frames.cpp lib/method_registry.cpp lib/model_pair.cpp
             lib/output_file.cpp lib/reference.cpp scenarios/drop_scenario.cpp)
 target_include_directories(experiments_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib ${CMAKE_CURRENT_SOURCE_DIR}/scenarios)
-target_link_libraries(experiments_common PUBLIC ccd PRIVATE nlohmann_json::nlohmann_json baselines_fcl baselines_fast)
+target_link_libraries(experiments_common PUBLIC ccd PRIVATE nlohmann_json::nlohmann_json ${method_libraries})
 
 add_executable(ccd-query tools/ccd_query.cpp)
 target_link_libraries(ccd-query PRIVATE experiments_common)
@@ -19,6 +24,8 @@ set_target_properties(ccd-reference PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJEC
 if(CCD_BUILD_BENCHMARKS)
   add_executable(ccd-bench tools/ccd_bench.cpp)
   target_link_libraries(ccd-bench PRIVATE experiments_common benchmark::benchmark)
+  target_compile_definitions(ccd-bench PRIVATE CCD_PYTHON="${CCD_PYTHON}"
+                             CCD_GOALS_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/checks/check_goals.py")
   set_target_properties(ccd-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endif()
 
@@ -29,14 +36,13 @@ target_link_libraries(ccd-stability-gen PRIVATE experiments_common)
 set_target_properties(ccd-stability-gen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 if(CCD_BUILD_TESTS)
-  set(CCD_STABILITY_PYTHON /usr/bin/python3 CACHE FILEPATH "Python (standard library only) for run_stability.py")
   set(stability_dir ${PROJECT_BINARY_DIR}/stability-test)
   add_test(NAME stability_generate
            COMMAND ccd-stability-gen --out ${stability_dir}/cases --reference --quiet)
   set_tests_properties(stability_generate PROPERTIES FIXTURES_SETUP stability_cases TIMEOUT 300)
   # RSS-CA fails no stability case, except by a clear refusal of bad input.
   add_test(NAME stability_rssca
-           COMMAND ${CCD_STABILITY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/runners/run_stability.py
+           COMMAND ${CCD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/runners/run_stability.py
                    --build-dir ${PROJECT_BINARY_DIR} --cases ${stability_dir}/cases
                    --out ${stability_dir}/stability-rssca.csv --methods rssca --check)
   set_tests_properties(stability_rssca PROPERTIES FIXTURES_REQUIRED stability_cases TIMEOUT 900)

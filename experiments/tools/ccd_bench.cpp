@@ -1,5 +1,5 @@
 // ccd-bench: the Google Benchmark driver of every scenario. One benchmark per (scenario,
-// model, method) cell; one benchmark iteration runs all of the cell's frames once, in
+// frame set, model, method) cell; one benchmark iteration runs all of the cell's frames once, in
 // order, and each frame keeps the median of its times over the iterations. Every answer
 // is classed against the reference (reference.h), computed and stored on first use.
 // Usage and flags: README.md ("The benchmark driver"), or ccd-bench --help.
@@ -15,6 +15,8 @@
 #include <map>
 #include <memory>
 #include <sstream>
+
+#include <unistd.h>
 
 #include "ccd/mesh.h"
 #include "command_line.h"
@@ -45,7 +47,9 @@ constexpr const char* kUsage = R"(usage: ccd-bench [--scenario=NAME] [--frames=P
   --threshold=X       contact distance (default: the frames file's); the reference of another
                       threshold is stored as <model name>-threshold-X.csv
   --set=KEY=VALUE     a method setting, repeatable (given to every method run)
-  --goals             print RSS-CA's speed and memory goals against what was measured
+  --goals             print the RSS-CA issues' targets against what was measured, per cell
+                      (experiments/checks/check_goals.py on this run's rows)
+The frame set of a row is the frames file's name without extension (shoot-1, drop-bunny).
 )";
 
 struct Flags {
@@ -119,6 +123,7 @@ std::string stem(const std::string& path) { return std::filesystem::path(path).s
 // One model with its frames and their reference answers.
 struct ModelCase {
   ccd::Mesh mesh;
+  std::string frame_set;  // the frames file's stem
   experiments::FramesFile frames;
   std::vector<experiments::ReferenceAnswer> references;
   std::unique_ptr<experiments::ReferenceOracle> oracle;
@@ -158,8 +163,8 @@ void run_cell(benchmark::State& state, Cell* cell) {
   using Clock = std::chrono::steady_clock;
   const ModelCase& model = *cell->model;
   if (cell->status == "not run")  // Google Benchmark may call a cell more than once
-    std::cerr << "ccd-bench: cell " << cell->index + 1 << "/" << cell->count << " " << model.mesh.name << " / "
-              << cell->method << ", " << std::fixed << std::setprecision(0)
+    std::cerr << "ccd-bench: cell " << cell->index + 1 << "/" << cell->count << " " << model.frame_set << " / "
+              << model.mesh.name << " / " << cell->method << ", " << std::fixed << std::setprecision(0)
               << std::chrono::duration<double>(Clock::now() - g_start).count() << " s so far\n"
               << std::defaultfloat;
   std::unique_ptr<ccd::CcdMethod> method;
@@ -205,13 +210,6 @@ void run_cell(benchmark::State& state, Cell* cell) {
   state.counters["memory_B"] = static_cast<double>(cell->memory);
 }
 
-
-// Free text in a CSV field: the suite's CSVs quote nothing, so commas become semicolons.
-std::string csv_text(std::string text) {
-  std::replace(text.begin(), text.end(), ',', ';');
-  return text;
-}
-
 // Each answer against the reference, with the reference's own distance at the reported time.
 void classify_cell(Cell& cell) {
   if (cell.status != "ok") return;
@@ -229,14 +227,14 @@ void classify_cell(Cell& cell) {
 std::string frame_rows(const std::string& scenario, const std::vector<Cell>& cells) {
   std::ostringstream csv;
   csv << std::setprecision(17)
-      << "scenario,model,method,frame,collide,toc,tri_moving,tri_fixed,distance,iterations,iterations_sphere,"
+      << "scenario,frame_set,model,method,frame,collide,toc,tri_moving,tri_fixed,distance,iterations,iterations_sphere,"
          "iterations_upper,iterations_exact,bv_tests,tri_tests,time_us,time_us_min,repeats,status,verdict,"
          "toc_error,reference_distance,t_thr,t_touch,note\n";
   for (const Cell& cell : cells) {
     const ModelCase& model = *cell.model;
-    const std::string head = scenario + "," + model.mesh.name + "," + cell.method + ",";
+    const std::string head = scenario + "," + model.frame_set + "," + model.mesh.name + "," + cell.method + ",";
     if (cell.status != "ok") {
-      csv << head << "-1,,,,,,,,,,,,,,0," << cell.status << "," << cell.status << ",,,,," << csv_text(cell.note) << "\n";
+      csv << head << "-1,,,,,,,,,,,,,,0," << cell.status << "," << cell.status << ",,,,," << experiments::csv_text(cell.note) << "\n";
       continue;
     }
     for (std::size_t k = 0; k < cell.results.size(); ++k) {
@@ -257,42 +255,37 @@ std::string frame_rows(const std::string& scenario, const std::vector<Cell>& cel
   return csv.str();
 }
 
-std::string model_rows(const std::vector<Cell>& cells) {
+std::string model_rows(const std::string& scenario, const std::vector<Cell>& cells) {
   std::ostringstream csv;
-  csv << std::setprecision(10) << "model,method,triangles,status,build_ms,memory_bytes,bytes_per_triangle,note\n";
+  csv << std::setprecision(10)
+      << "scenario,frame_set,model,method,triangles,status,build_ms,memory_bytes,bytes_per_triangle,note\n";
   for (const Cell& c : cells) {
     const std::size_t n = c.model->mesh.triangle_count();
-    csv << c.model->mesh.name << ',' << c.method << ',' << n << ',' << c.status << ',';
+    csv << scenario << ',' << c.model->frame_set << ',' << c.model->mesh.name << ',' << c.method << ',' << n << ',' << c.status << ',';
     if (c.status == "ok") csv << c.build_ms << ',' << c.memory << ',' << static_cast<double>(c.memory) / n;
     else csv << ",,";
-    csv << ',' << csv_text(c.note) << '\n';
+    csv << ',' << experiments::csv_text(c.note) << '\n';
   }
   return csv.str();
 }
 
-// The goals the RSS-CA issue sets for the shoot driver, against what ran.
-void print_goals(const std::vector<Cell>& cells) {
-  struct Goal {
-    const char* model;
-    double average_ms, worst_ms;  // <= 0: no goal
-  };
-  const Goal goals[] = {{"torusknot.obj", 0.8, 4.0}, {"golf.obj", 0.4, 0.0}};
-  std::printf("\nRSS-CA goals (issue: RSS-CA): average and worst ms a query, at most 120 bytes a triangle\n");
-  for (const Cell& c : cells) {
-    if (c.method != "rssca" || c.status != "ok") continue;
-    const double average_ms = c.average_ms(), worst_ms = c.worst_ms();
-    const double per_tri = static_cast<double>(c.memory) / c.model->mesh.triangle_count();
-    std::printf("  %-14s memory %6.1f B/tri (goal 120): %s\n", c.model->mesh.name.c_str(), per_tri,
-                per_tri <= 120 ? "met" : "MISSED");
-    for (const Goal& g : goals) {
-      if (c.model->mesh.name != g.model) continue;
-      std::printf("  %-14s average %.3f ms (goal %.1f): %s\n", g.model, average_ms, g.average_ms,
-                  average_ms <= g.average_ms ? "met" : "MISSED");
-      if (g.worst_ms > 0)
-        std::printf("  %-14s worst %.3f ms (goal %.1f): %s\n", g.model, worst_ms, g.worst_ms,
-                    worst_ms <= g.worst_ms ? "met" : "MISSED");
-    }
-  }
+// The RSS-CA issues' targets against this run's rows, by the one definition of them,
+// experiments/checks/check_goals.py (`make goals` runs it on a merged results folder).
+// Returns the script's exit status.
+int print_goals(const std::string& scenario, const std::vector<Cell>& cells) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("ccd-bench-goals-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string rows = (dir / "rows.csv").string(), models = (dir / "models.csv").string();
+  experiments::write_whole_file(rows, frame_rows(scenario, cells));
+  experiments::write_whole_file(models, model_rows(scenario, cells));
+  std::fflush(stdout);
+  const std::string command =
+      std::string(CCD_PYTHON) + " " + CCD_GOALS_SCRIPT + " --rows " + rows + " --models " + models;
+  const int status = std::system(command.c_str());
+  fs::remove_all(dir);
+  if (status != 0) std::cerr << "ccd-bench: '" << command << "' failed\n";
+  return status == 0 ? 0 : 1;
 }
 
 // Per model and method: collisions, average and worst ms, memory, and the verdicts that
@@ -334,6 +327,7 @@ int main(int argc, char** argv) {
       if (const auto at = frames_path.find("{model}"); at != std::string::npos)
         frames_path.replace(at, 7, stem(name));
       c->frames = experiments::load_frames(frames_path);
+      c->frame_set = stem(frames_path);
       c->settings = flags.settings;
       const bool own_threshold = flags.threshold > 0.0 && flags.threshold != c->frames.threshold;
       if (flags.threshold > 0.0) c->frames.threshold = flags.threshold;
@@ -345,7 +339,7 @@ int main(int argc, char** argv) {
       ref_name << stem(name);
       if (own_threshold) ref_name << "-threshold-" << c->frames.threshold;
       const std::filesystem::path ref_path =
-          std::filesystem::path(flags.reference_dir) / stem(frames_path) / (ref_name.str() + ".csv");
+          std::filesystem::path(flags.reference_dir) / c->frame_set / (ref_name.str() + ".csv");
       if (std::filesystem::exists(ref_path)) c->references = experiments::read_references(ref_path.string());
       if (c->references.size() < c->frames.frames.size()) {
         std::cerr << "ccd-bench: computing the reference for " << name << " on " << frames_path << " ("
@@ -371,8 +365,9 @@ int main(int argc, char** argv) {
       cell.method = method;
       cell.index = cells.size() - 1;
       cell.count = models.size() * flags.methods.size();
-      benchmark::RegisterBenchmark((flags.scenario + "/" + stem(model->mesh.name) + "/" + method).c_str(), run_cell,
-                                   &cell)
+      benchmark::RegisterBenchmark(
+          (flags.scenario + "/" + model->frame_set + "/" + stem(model->mesh.name) + "/" + method).c_str(), run_cell,
+          &cell)
           ->Unit(benchmark::kMillisecond)
           ->MinTime(flags.min_time)
           ->UseRealTime();
@@ -384,12 +379,11 @@ int main(int argc, char** argv) {
   try {
     for (Cell& c : cells) classify_cell(c);
     if (!flags.out.empty()) experiments::write_whole_file(flags.out, frame_rows(flags.scenario, cells));
-    if (!flags.models_out.empty()) experiments::write_whole_file(flags.models_out, model_rows(cells));
+    if (!flags.models_out.empty()) experiments::write_whole_file(flags.models_out, model_rows(flags.scenario, cells));
     print_summary(cells);
+    return flags.goals ? print_goals(flags.scenario, cells) : 0;
   } catch (const std::exception& e) {
     std::cerr << "ccd-bench: " << e.what() << "\n";
     return 2;
   }
-  if (flags.goals) print_goals(cells);
-  return 0;
 }
