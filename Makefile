@@ -1,55 +1,66 @@
 # The suite's entry points. `make reproduce` and `make test` work on a fresh machine.
 PYTHON ?= /usr/bin/python3
-MODELS_DIR ?= ../shared/models
-FRAMES_DIR ?= ../shared/bench/frames
+# The shared data (models, frames, gen_models.py): one variable points the suite at it.
 SHARED_DIR ?= ../shared
+MODELS_DIR ?= $(SHARED_DIR)/models
+FRAMES_DIR ?= $(SHARED_DIR)/bench/frames
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
-SHOOT_FRAMES ?= $(FRAMES_DIR)/shoot-1.json
-comma := ,
 ALL_MODELS := torusknot.obj,armadillo.obj,bunny.ply,bunny-closed.obj,golf.obj,teapot.obj,dragon.ply,car.stl
 
-# QUICK=1: two models (one closed, one a polygon soup), 20 frames, into the build folder,
-# so the committed results/ stay as the last full run left them.
+# QUICK=1: two frame sets, two models (one closed, one a polygon soup), 20 frames, into the
+# build folder, so the committed results/ stay as the last full run left them.
 # The drop scenario runs without `fcl` (FCL's public path): at 0.1 to 1 s a query, its
 # thousands of step queries would take hours, and the shoot scenario already shows how it fails.
 ifeq ($(QUICK),1)
   RESULTS_DIR ?= $(BUILD_DIR)/quick-results
   PAPER_DIR ?= $(BUILD_DIR)/quick-paper
+  SHOOT_SETS ?= shoot-1 shoot-3
   MODELS ?= golf.obj,teapot.obj
   DROP_MODELS ?= golf.obj
   DROP_ARGS ?= --drops 3
   SWEEP_MODELS ?= golf.obj,teapot.obj
   SWEEP_ARGS ?= --limit 5
   SCALING_ARGS ?= --frames 3 --sizes 2
-  BENCH_LIMIT := --limit=20
+  FRAMES_LIMIT := 20
   MIN_TIME ?= 0.1
 else
   RESULTS_DIR ?= results
   PAPER_DIR ?= paper
+  SHOOT_SETS ?= shoot-1 shoot-3 shoot-4
   MODELS ?= $(ALL_MODELS)
-  DROP_MODELS ?= torusknot.obj,bunny.ply
+  DROP_MODELS ?= torusknot.obj,bunny-closed.obj,bunny.ply
   DROP_ARGS ?=
   SWEEP_MODELS ?= torusknot.obj,bunny.ply,dragon.ply
   SWEEP_ARGS ?=
   SCALING_ARGS ?=
-  BENCH_LIMIT :=
+  FRAMES_LIMIT :=
   MIN_TIME ?= 1
 endif
+# The frames of the single-set targets (bench, sweep, scaling, plots): the first shoot set.
+SHOOT_FRAMES ?= $(FRAMES_DIR)/$(firstword $(SHOOT_SETS)).json
 DROP_METHODS ?= rssca,fcl-oriented,fast
+# FCL's public path (0.1 to 1 s a query) runs only this many frames of the shoot sets after the first.
+FCL_EXTRA_FRAMES ?= 20
+# How the cells run (README.md, "Cells"): serial, parallel (GNU parallel, PARALLEL_ARGS passed
+# through), or slurm (writes a job-array script over cells.txt).
+RUN_WITH ?= serial
+PARALLEL_ARGS ?=
+# Scaling runs every method of the registry but these (FCL's public path: seconds a query at 1M triangles).
+SCALING_SKIP_METHODS ?= fcl
 # Where the FAST-like keeps its offline preprocessing (baselines/fast/README.md).
 export FAST_CACHE_DIR ?= $(RESULTS_DIR)/cache/fast
 # Each target that writes results records what produced them: results/provenance/TARGET.json.
 PROVENANCE = mkdir -p $(RESULTS_DIR)/provenance && $(PYTHON) experiments/runners/machine_info.py \
   $(RESULTS_DIR)/provenance/$@.json --build-dir $(BUILD_DIR) --command "make $@$(if $(QUICK), QUICK=$(QUICK))"
-BENCH := $(BUILD_DIR)/bin/ccd-bench --models_dir=$(MODELS_DIR) --reference_dir=$(RESULTS_DIR)/reference \
-         --min_time=$(MIN_TIME) $(BENCH_LIMIT)
+# A step of `make reproduce`, with the time it took.
+STEP = s=$$(date +%s); $(MAKE) --no-print-directory $(1) && echo "reproduce: make $(1) took $$(( $$(date +%s) - s )) s"
 
 # Debian packages the suite builds and runs with; `make deps` installs the missing ones.
-DEB_PACKAGES := cmake g++ make python3 libeigen3-dev libassimp-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libfcl-dev libqhull-dev \
+DEB_PACKAGES := cmake g++ make python3 libeigen3-dev libassimp-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libfcl-dev libqhull-dev parallel \
   python3-pandas python3-matplotlib python3-pytest latexmk texlive-latex-recommended texlive-fonts-recommended
 
-.PHONY: deps build test reproduce shoot drop bench check-results clean plots paper
+.PHONY: deps build test reproduce cells run-cells merge finish goals bench check-results clean plots paper
 
 deps:
 	@missing=""; \
@@ -64,60 +75,71 @@ deps:
 	fi
 
 $(BUILD_DIR)/CMakeCache.txt:
-	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DCCD_PYTHON=$(PYTHON)
 
 build: $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
-# Unit tests, then the quick set through the same commands as the full run, checked.
+# Unit tests, then the quick set through the same commands as the full run, checked; then
+# the quick set's cells again through GNU parallel, whose answers must be the serial run's.
+QUICK_PARALLEL_DIR := $(BUILD_DIR)/quick-results-parallel
 test: deps build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 	$(MAKE) --no-print-directory reproduce QUICK=1
 	$(PYTHON) experiments/checks/check_results.py $(BUILD_DIR)/quick-results --frames 20
+	rm -rf $(QUICK_PARALLEL_DIR)
+	$(MAKE) --no-print-directory cells run-cells merge QUICK=1 RUN_WITH=parallel RESULTS_DIR=$(QUICK_PARALLEL_DIR)
+	$(PYTHON) experiments/checks/check_same_answers.py $(BUILD_DIR)/quick-results $(QUICK_PARALLEL_DIR)
 	$(PYTHON) -m pytest -q analysis/tests
 
-# Every scenario from scratch: references, every method on every model, into RESULTS_DIR.
+# Every scenario from scratch: references, every cell, then the rest, into RESULTS_DIR.
+# RUN_WITH=slurm stops after writing the job script: submit it, then `make finish`.
 reproduce: deps build
-	rm -rf $(RESULTS_DIR)/reference
+	rm -rf $(RESULTS_DIR)/reference $(RESULTS_DIR)/parts
 	mkdir -p $(RESULTS_DIR)
 	$(PYTHON) experiments/runners/machine_info.py $(RESULTS_DIR)/machine.json --build-dir $(BUILD_DIR) \
-	  --command "make reproduce$(if $(QUICK), QUICK=$(QUICK))"
-	$(MAKE) --no-print-directory pieces
-	$(MAKE) --no-print-directory shoot
-	$(MAKE) --no-print-directory drop
-	$(MAKE) --no-print-directory stability
-	$(MAKE) --no-print-directory sweep
-	$(MAKE) --no-print-directory scaling
-	$(MAKE) --no-print-directory paper   # runs plots first
+	  --command "make reproduce$(if $(QUICK), QUICK=$(QUICK))$(if $(filter-out serial,$(RUN_WITH)), RUN_WITH=$(RUN_WITH))"
+	@$(call STEP,cells)
+	@$(call STEP,run-cells)
+ifeq ($(RUN_WITH),slurm)
+	@echo "reproduce: submit $(RESULTS_DIR)/slurm/submit.sh; when its jobs are done, make finish$(if $(QUICK), QUICK=$(QUICK))"
+else
+	$(MAKE) --no-print-directory finish
+endif
 
-shoot: build
-	$(PROVENANCE)
-	$(BENCH) --scenario=shoot --frames=$(SHOOT_FRAMES) --models=$(MODELS) \
-	  --out=$(RESULTS_DIR)/shoot.csv --models_out=$(RESULTS_DIR)/models.csv \
-	  --benchmark_out=$(RESULTS_DIR)/shoot-benchmark.json --benchmark_out_format=json
+# What follows the cells: the canonical CSVs, the goals, the other scenarios, the paper.
+finish:
+	@$(call STEP,merge)
+	@$(call STEP,goals)
+	@$(call STEP,stability)
+	@$(call STEP,sweep)
+	@$(call STEP,scaling)
+	@$(call STEP,paper)
 
-# The FAST-like's offline preprocessing, from scratch: convex pieces and times per model.
-# Exit status 3 only says some model is not a closed 2-manifold (a row says which and why).
-.PHONY: pieces
-pieces: build
-	$(PROVENANCE)
-	$(BUILD_DIR)/bin/fast-decompose --cache $(FAST_CACHE_DIR) --csv $(RESULTS_DIR)/fast-pieces.csv \
-	  $(addprefix $(MODELS_DIR)/,$(subst $(comma), ,$(MODELS))) || [ $$? -eq 3 ]
+# The shoot and drop scenarios as independent commands (experiments/runners/plan_cells.py):
+# RESULTS_DIR/untimed.txt (the FAST-like's decomposition, references, drop simulations),
+# cells.txt (one timed (scenario, frame set, model, method) cell a line), cells.csv, methods.csv.
+cells: build
+	$(PYTHON) experiments/runners/plan_cells.py --results-dir $(RESULTS_DIR) --build-dir $(BUILD_DIR) \
+	  --models-dir $(MODELS_DIR) --frames-dir $(FRAMES_DIR) --shoot-sets "$(SHOOT_SETS)" --models $(MODELS) \
+	  --drop-models $(DROP_MODELS) --drop-methods $(DROP_METHODS) --drop-args "$(DROP_ARGS)" \
+	  --fcl-extra-frames $(FCL_EXTRA_FRAMES) --min-time $(MIN_TIME) $(if $(FRAMES_LIMIT),--limit $(FRAMES_LIMIT))
 
-# The drop scenario: the step queries of a simulation recorded once, then every method.
-drop: build
+# Runs what `make cells` planned: the untimed commands, then the timed cells (RUN_WITH).
+run-cells:
 	$(PROVENANCE)
-	mkdir -p $(RESULTS_DIR)/frames
-	for m in $(subst $(comma), ,$(DROP_MODELS)); do \
-	  $(BUILD_DIR)/bin/ccd-drop --model $(MODELS_DIR)/$$m --out $(RESULTS_DIR)/frames/drop-$${m%.*}.json $(DROP_ARGS) \
-	  || exit 1; \
-	done
-	$(BENCH) --scenario=drop --frames=$(RESULTS_DIR)/frames/drop-{model}.json --models=$(DROP_MODELS) \
-	  --methods=$(DROP_METHODS) --out=$(RESULTS_DIR)/drop.csv \
-	  --benchmark_out=$(RESULTS_DIR)/drop-benchmark.json --benchmark_out_format=json
+	$(PYTHON) experiments/runners/run_cells.py $(RESULTS_DIR) --with $(RUN_WITH) --parallel-args "$(PARALLEL_ARGS)"
+
+# The cells' parts into shoot.csv, drop.csv, models.csv and the benchmark JSONs, in plan order.
+merge:
+	$(PYTHON) experiments/runners/merge_cells.py $(RESULTS_DIR)
+
+# The RSS-CA issue's targets against the merged results: RESULTS_DIR/goals.md.
+goals:
+	$(PYTHON) experiments/checks/check_goals.py $(RESULTS_DIR)
 
 # The shoot-1 driver of the RSS-CA and baselines issues: every method on the torus knot
-# and the golf ball, with RSS-CA's goals against what it measured.
+# and the golf ball, with the RSS-CA issue's targets against what it measured.
 bench: build
 	$(BUILD_DIR)/bin/ccd-bench --models_dir=$(MODELS_DIR) --frames=$(SHOOT_FRAMES) \
 	  --models=torusknot.obj,golf.obj --reference_dir=$(BUILD_DIR)/bench-reference --goals
@@ -145,7 +167,8 @@ scaling: build
 	$(PROVENANCE)
 	$(PYTHON) experiments/runners/run_scaling.py --bench $(BUILD_DIR)/bin/ccd-bench --models-dir $(MODELS_DIR) \
 	  --gen-models $(SHARED_DIR)/bench/gen_models.py --shoot-frames $(SHOOT_FRAMES) \
-	  --models-out $(BUILD_DIR)/scaling-models --out-dir $(RESULTS_DIR) $(SCALING_ARGS)
+	  --models-out $(BUILD_DIR)/scaling-models --out-dir $(RESULTS_DIR) --skip-methods "$(SCALING_SKIP_METHODS)" \
+	  $(SCALING_ARGS)
 
 # Tables, figures (results/tables, results/figures) and the paper's numbers from RESULTS_DIR.
 # QUICK=1 writes the paper into build/quick-paper, so paper/ keeps the full run's numbers.

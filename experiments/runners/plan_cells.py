@@ -1,0 +1,137 @@
+#!/usr/bin/env python3
+"""Plans the shoot and drop scenarios as independent commands (`make cells`). Writes into
+RESULTS_DIR:
+  untimed.txt  one shell command per line, untimed (may fill every core): the FAST-like's
+               offline decomposition, each (frame set, model)'s reference answers, each drop
+               model's simulation followed by its references;
+  cells.txt    one shell command per line, one per (scenario, frame set, model, method)
+               cell, timed (never two on one core): ccd-bench on that cell alone, writing
+               its own parts into RESULTS_DIR/parts/;
+  cells.csv    the cells in their canonical order (scenario, frame_set, model, method and
+               their part files), which `merge_cells.py` joins in that order;
+  methods.csv  the registry's methods (`ccd-query --list-methods --csv`).
+Every line of cells.txt needs every line of untimed.txt done first. Commands use paths as
+given (relative to the checkout), so machines that share the checkout can run them.
+Standard library only.
+
+Usage: plan_cells.py --results-dir R --build-dir B --models-dir M --frames-dir F
+                     --shoot-sets "shoot-1 shoot-3" --models a.obj,b.obj --drop-models a.obj
+                     [--drop-methods rssca,fast] [--drop-args "--drops 3"] [--limit N]
+                     [--fcl-extra-frames N] [--min-time S]
+"""
+import argparse
+import csv
+import os
+import shlex
+import sys
+
+from registry import registry_methods
+
+# FCL's public path takes 0.1 to 1 s a query: on the frame sets after the first it runs only
+# the first --fcl-extra-frames frames (README.md, "Run time").
+SLOW_METHOD = "fcl"
+
+
+def stem(path):
+    return os.path.splitext(os.path.basename(path))[0]
+
+
+def command(*words):
+    return " ".join(shlex.quote(str(w)) for w in words)
+
+
+def making(*folders):
+    """The command's prefix that creates the folders it writes into (the tools do not)."""
+    return command("mkdir", "-p", *folders) + " && "
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--results-dir", required=True)
+    ap.add_argument("--build-dir", required=True)
+    ap.add_argument("--models-dir", required=True)
+    ap.add_argument("--frames-dir", required=True)
+    ap.add_argument("--shoot-sets", required=True, help="frame sets of the shoot scenario, space-separated")
+    ap.add_argument("--models", required=True, help="shoot models, comma-separated")
+    ap.add_argument("--drop-models", default="", help="drop models, comma-separated")
+    ap.add_argument("--drop-methods", default="", help="drop methods, comma-separated (default: every method)")
+    ap.add_argument("--drop-args", default="", help="ccd-drop's flags, e.g. '--drops 3'")
+    ap.add_argument("--limit", type=int, help="only the first N frames of each frame set (a quick check)")
+    ap.add_argument("--fcl-extra-frames", type=int, default=20,
+                    help=f"frames of `{SLOW_METHOD}` on the shoot sets after the first")
+    ap.add_argument("--min-time", default="1", help="ccd-bench --min_time of each cell")
+    args = ap.parse_args()
+
+    r, b = args.results_dir, os.path.join(args.build_dir, "bin")
+    os.makedirs(r, exist_ok=True)
+    methods = registry_methods(b, os.path.join(r, "methods.csv"))
+    sets = args.shoot_sets.split()
+    models = [m for m in args.models.split(",") if m]
+    drop_models = [m for m in args.drop_models.split(",") if m]
+    drop_methods = [m for m in args.drop_methods.split(",") if m] or methods
+    unknown = sorted(set(drop_methods) - set(methods))
+    if unknown:
+        sys.exit(f"plan_cells: drop methods not in the registry: {', '.join(unknown)} (known: {', '.join(methods)})")
+    for s in sets:
+        if not os.path.exists(os.path.join(args.frames_dir, s + ".json")):
+            sys.exit(f"plan_cells: {os.path.join(args.frames_dir, s + '.json')}: no such frames file")
+    for m in sorted(set(models + drop_models)):
+        if not os.path.exists(os.path.join(args.models_dir, m)):
+            sys.exit(f"plan_cells: {os.path.join(args.models_dir, m)}: no such model")
+    limit = ["--limit", args.limit] if args.limit else []
+    fast_cache = os.path.join(r, "cache", "fast")
+
+    untimed = [command(os.path.join(b, "fast-decompose"), "--cache", fast_cache, "--csv",
+                       os.path.join(r, "fast-pieces.csv"),
+                       *[os.path.join(args.models_dir, m) for m in dict.fromkeys(models + drop_models)])
+               + " || [ $? -eq 3 ]"]  # 3: some model is not a closed 2-manifold (its row says why)
+    frames_of = {}  # (scenario, frame set) -> frames file
+    for s in sets:
+        frames_of["shoot", s] = os.path.join(args.frames_dir, s + ".json")
+        for m in models:
+            untimed.append(making(os.path.join(r, "reference", s)) + command(os.path.join(b, "ccd-reference"), "--moving", os.path.join(args.models_dir, m),
+                                   "--frames", frames_of["shoot", s], "--csv",
+                                   os.path.join(r, "reference", s, stem(m) + ".csv"), *limit))
+    for m in drop_models:
+        s = "drop-" + stem(m)
+        frames_of["drop", s] = os.path.join(r, "frames", s + ".json")
+        untimed.append(making(os.path.join(r, "frames"), os.path.join(r, "reference", s))
+                       + command(os.path.join(b, "ccd-drop"), "--model", os.path.join(args.models_dir, m),
+                                 "--out", frames_of["drop", s], *shlex.split(args.drop_args)) + " && "
+                       + command(os.path.join(b, "ccd-reference"), "--moving", os.path.join(args.models_dir, m),
+                                 "--frames", frames_of["drop", s], "--csv",
+                                 os.path.join(r, "reference", s, stem(m) + ".csv"), *limit))
+
+    plan = [("shoot", s, m, method) for s in sets for m in models for method in methods]
+    plan += [("drop", "drop-" + stem(m), m, method) for m in drop_models for method in methods
+             if method in drop_methods]
+    cells, manifest = [], []
+    for scenario, frame_set, model, method in plan:
+        part = os.path.join(r, "parts", scenario, frame_set, f"{stem(model)}--{method}")
+        frames = args.limit
+        if method == SLOW_METHOD and scenario == "shoot" and frame_set != sets[0]:
+            frames = min(args.fcl_extra_frames, args.limit or args.fcl_extra_frames)
+        settings = ["--set=cache=" + fast_cache] if method == "fast" else []
+        cells.append(making(os.path.dirname(part)) + command(
+            os.path.join(b, "ccd-bench"), "--scenario=" + scenario, "--frames=" + frames_of[scenario, frame_set],
+            "--models_dir=" + args.models_dir, "--models=" + model, "--methods=" + method,
+            "--reference_dir=" + os.path.join(r, "reference"), "--min_time=" + args.min_time,
+            *([f"--limit={frames}"] if frames else []), *settings,
+            "--out=" + part + ".csv", "--models_out=" + part + "-models.csv",
+            "--benchmark_out=" + part + ".json", "--benchmark_out_format=json"))
+        manifest.append({"scenario": scenario, "frame_set": frame_set, "model": model, "method": method,
+                         "rows": part + ".csv", "models": part + "-models.csv", "benchmark": part + ".json"})
+
+    for name, lines in [("untimed.txt", untimed), ("cells.txt", cells)]:
+        with open(os.path.join(r, name), "w") as f:
+            f.writelines(line + "\n" for line in lines)
+    with open(os.path.join(r, "cells.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(manifest[0]), lineterminator="\n")
+        w.writeheader()
+        w.writerows(manifest)
+    print(f"plan_cells: {len(untimed)} untimed commands ({r}/untimed.txt), {len(cells)} timed cells "
+          f"({r}/cells.txt)", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
