@@ -16,7 +16,7 @@ Standard library only.
 
 Usage: run_scaling.py --bench build/bin/ccd-bench --models-dir ../shared/models
                       --gen-models ../shared/bench/gen_models.py --shoot-frames ../shared/bench/frames/shoot-1.json
-                      --models-out DIR --out-dir DIR [--frames N] [--sizes N] [--methods rssca,fcl-oriented,fast]
+                      --models-out DIR --out-dir DIR [--frames N] [--sizes N] [--methods a,b | --skip-methods fcl]
 """
 import argparse
 import csv
@@ -27,6 +27,8 @@ import statistics
 import subprocess
 import sys
 import time
+
+from registry import registry_methods
 
 # (ring, tube): 2 * ring * tube triangles.
 TORUS_SIZES = [(50, 10), (100, 20), (200, 40), (400, 80), (800, 160), (1600, 320)]
@@ -115,9 +117,13 @@ def main():
     ap.add_argument("--models-out", required=True)
     ap.add_argument("--out-dir", required=True)
     ap.add_argument("--frames", type=int, default=50, help="first N shoot-1 frames per model")
-    ap.add_argument("--methods", default="rssca,fcl-oriented,fast")
+    ap.add_argument("--methods", default="", help="comma-separated (default: every method of the registry)")
+    ap.add_argument("--skip-methods", default="", help="comma-separated methods to leave out")
     ap.add_argument("--sizes", type=int, help="only the N smallest models of each family (a quick check)")
     args = ap.parse_args()
+    skip = set(args.skip_methods.split(","))
+    methods = [m for m in (args.methods.split(",") if args.methods else
+                           registry_methods(os.path.dirname(args.bench))) if m and m not in skip]
     start = time.time()
     models = make_models(args.models_dir, args.gen_models, args.models_out, args.sizes)
     print(f"run_scaling: {len(models)} models ready, {time.time() - start:.0f} s", file=sys.stderr)
@@ -126,7 +132,7 @@ def main():
     models_csv = os.path.join(args.out_dir, "scaling-models.csv")
     cmd = [args.bench, f"--models_dir={args.models_out}",
            f"--frames={args.shoot_frames}",
-           "--models=" + ",".join(name for _, name in models), f"--methods={args.methods}",
+           "--models=" + ",".join(name for _, name in models), "--methods=" + ",".join(methods),
            f"--limit={args.frames}", f"--reference_dir={os.path.join(args.out_dir, 'reference')}",
            f"--out={frames_out}", f"--models_out={models_csv}", "--min_time=0.1", "--benchmark_format=csv"]
     done = subprocess.run(cmd, stdout=subprocess.DEVNULL)
@@ -155,7 +161,7 @@ def main():
         w.writerows(out)
     os.replace(path + ".partial", path)
     for fam in sorted({f for f, _ in models}):
-        for method in args.methods.split(","):
+        for method in methods:
             ok = [r for r in out if r["family"] == fam and r["method"] == method and r["status"] == "ok"]
             if len(ok) >= 2:
                 t = fit_exponent([(int(r["triangles"]), r["mean_ms"]) for r in ok])

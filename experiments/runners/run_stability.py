@@ -38,6 +38,8 @@ import sys
 import tempfile
 import time
 
+from registry import registry_methods
+
 PASSING = ("correct", "correct_refusal")
 # Distances are compared with the threshold up to this relative rounding slack.
 DISTANCE_SLACK = 1e-6
@@ -49,11 +51,6 @@ TIME_SLACK = 1e-8
 def read_cases(folder):
     with open(os.path.join(folder, "cases.csv"), newline="") as f:
         return list(csv.DictReader(f))
-
-
-def list_methods(query):
-    out = subprocess.run([query, "--list-methods"], capture_output=True, text=True, timeout=60, check=True)
-    return [line.split("\t")[0] for line in out.stdout.splitlines() if line.strip()]
 
 
 def message_of(stderr):
@@ -158,7 +155,7 @@ def main():
     parser.add_argument("--cases", required=True, help="folder written by ccd-stability-gen")
     parser.add_argument("--out", required=True, help="the stability CSV")
     parser.add_argument("--build-dir", default="build", help="where bin/ccd-query and bin/ccd-stability-gen are")
-    parser.add_argument("--methods", default="", help="comma-separated (default: every method of --list-methods)")
+    parser.add_argument("--methods", default="", help="comma-separated (default: every method of the registry)")
     parser.add_argument("--timeout", type=float, default=60.0, help="seconds a (case, method) may take")
     parser.add_argument("--check", action="store_true", help="exit 1 unless every verdict passes")
     parser.add_argument("--quiet", action="store_true")
@@ -170,7 +167,7 @@ def main():
             sys.exit("run_stability.py: %s is missing (build it first)" % tool)
 
     cases = read_cases(args.cases)
-    methods = [m for m in args.methods.split(",") if m] or list_methods(args.query)
+    methods = [m for m in args.methods.split(",") if m] or registry_methods(os.path.join(args.build_dir, "bin"))
     results = []
     start = time.time()
     with tempfile.TemporaryDirectory(prefix="ccd-stability-") as scratch:

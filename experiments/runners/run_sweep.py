@@ -4,7 +4,8 @@ a few models, through ccd-bench (the same driver, reference and verdicts as the 
 scenario). Writes sweep.csv, one row per method, setting and model, and sweep-frames.csv,
 the per-frame rows behind it. Standard library only.
 
-Settings swept (SETTINGS below): RSS-CA's distance threshold from 1e-1 to 1e-6 and each of
+Settings swept (SWEEPS below, one entry per method: adding a method's sweep is adding its
+rows there; a method without an entry is not swept): RSS-CA's distance threshold from 1e-1 to 1e-6 and each of
 its techniques switched off or retuned at the default threshold (an ablation); the
 FAST-like's threshold; FCL's only knob for meshes, its bounding volume. FCL's public
 continuousCollide has no setting that changes its answers and takes 0.1 to 1 s a query,
@@ -23,10 +24,21 @@ import tempfile
 import time
 
 THRESHOLDS = ["1e-1", "1e-2", "1e-3", "1e-4", "1e-5", "1e-6"]
-# (method, setting name, ccd-bench arguments)
-SETTINGS = (
-    [("rssca", f"threshold={t}", [f"--threshold={t}"]) for t in THRESHOLDS]
-    + [("rssca", name, [f"--set={kv}" for kv in kvs]) for name, kvs in [
+
+
+def thresholds():
+    """The distance threshold from 1e-1 to 1e-6 (each with its own reference)."""
+    return [(f"threshold={t}", [f"--threshold={t}"]) for t in THRESHOLDS]
+
+
+def settings(*rows):
+    """(setting name, [KEY=VALUE, ...]) rows as ccd-bench --set arguments."""
+    return [(name, [f"--set={kv}" for kv in kvs]) for name, kvs in rows]
+
+
+# Per method: (setting name, ccd-bench arguments), in the order they run and are written.
+SWEEPS = {
+    "rssca": thresholds() + settings(
         ("stage1=off", ["stage1=off"]),
         ("stage2=off", ["stage2=off"]),
         ("upper_start=0.25", ["upper_start=0.25"]),
@@ -38,10 +50,11 @@ SETTINGS = (
         ("exact_bound=directional", ["exact_bound=directional"]),
         ("contact_margin=0.5", ["contact_margin=0.5"]),
         ("all_off", ["stage1=off", "stage2=off", "tracking=off", "aging=off", "exact_bound=radius"]),
-    ]]
-    + [("fast", f"threshold={t}", [f"--threshold={t}"]) for t in THRESHOLDS]
-    + [("fcl-oriented", "bv=obbrss", ["--set=bv=obbrss"]), ("fcl-oriented", "bv=rss", ["--set=bv=rss"])]
-)
+    ),
+    "fast": thresholds(),
+    "fcl-oriented": settings(("bv=obbrss", ["bv=obbrss"]), ("bv=rss", ["bv=rss"])),
+}
+SETTINGS = [(method, name, extra) for method, rows in SWEEPS.items() for name, extra in rows]
 SUMMARY_COLUMNS = ["method", "settings", "model", "threshold", "frames", "status", "mean_ms", "worst_ms", "collide",
                    "correct", "missed", "false_contact", "early", "late", "gave_up", "non_conservative",
                    "toc_error_mean", "toc_error_worst", "note"]
