@@ -39,7 +39,8 @@ else
 endif
 # The frames of the single-set targets (bench, sweep, scaling, plots): the first shoot set.
 SHOOT_FRAMES ?= $(FRAMES_DIR)/$(firstword $(SHOOT_SETS)).json
-DROP_METHODS ?= rssca,fcl-oriented,fast
+# The drop runs every method of the registry but these (FCL's public path: hours over the steps).
+DROP_SKIP_METHODS ?= fcl
 # FCL's public path (0.1 to 1 s a query) runs only this many frames of the shoot sets after the first.
 FCL_EXTRA_FRAMES ?= 20
 # How the cells run (README.md, "Cells"): serial, parallel (GNU parallel, PARALLEL_ARGS passed
@@ -122,7 +123,7 @@ finish:
 cells: build
 	$(PYTHON) experiments/runners/plan_cells.py --results-dir $(RESULTS_DIR) --build-dir $(BUILD_DIR) \
 	  --models-dir $(MODELS_DIR) --frames-dir $(FRAMES_DIR) --shoot-sets "$(SHOOT_SETS)" --models $(MODELS) \
-	  --drop-models $(DROP_MODELS) --drop-methods $(DROP_METHODS) --drop-args "$(DROP_ARGS)" \
+	  --drop-models $(DROP_MODELS) --drop-skip-methods "$(DROP_SKIP_METHODS)" --drop-args "$(DROP_ARGS)" \
 	  --fcl-extra-frames $(FCL_EXTRA_FRAMES) --min-time $(MIN_TIME) $(if $(FRAMES_LIMIT),--limit $(FRAMES_LIMIT))
 
 # Runs what `make cells` planned: the untimed commands, then the timed cells (RUN_WITH).

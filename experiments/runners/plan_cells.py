@@ -16,7 +16,7 @@ Standard library only.
 
 Usage: plan_cells.py --results-dir R --build-dir B --models-dir M --frames-dir F
                      --shoot-sets "shoot-1 shoot-3" --models a.obj,b.obj --drop-models a.obj
-                     [--drop-methods rssca,fast] [--drop-args "--drops 3"] [--limit N]
+                     [--drop-skip-methods fcl] [--drop-args "--drops 3"] [--limit N]
                      [--fcl-extra-frames N] [--min-time S]
 """
 import argparse
@@ -54,7 +54,7 @@ def main():
     ap.add_argument("--shoot-sets", required=True, help="frame sets of the shoot scenario, space-separated")
     ap.add_argument("--models", required=True, help="shoot models, comma-separated")
     ap.add_argument("--drop-models", default="", help="drop models, comma-separated")
-    ap.add_argument("--drop-methods", default="", help="drop methods, comma-separated (default: every method)")
+    ap.add_argument("--drop-skip-methods", default="", help="registry methods the drop leaves out, comma-separated")
     ap.add_argument("--drop-args", default="", help="ccd-drop's flags, e.g. '--drops 3'")
     ap.add_argument("--limit", type=int, help="only the first N frames of each frame set (a quick check)")
     ap.add_argument("--fcl-extra-frames", type=int, default=20,
@@ -68,10 +68,11 @@ def main():
     sets = args.shoot_sets.split()
     models = [m for m in args.models.split(",") if m]
     drop_models = [m for m in args.drop_models.split(",") if m]
-    drop_methods = [m for m in args.drop_methods.split(",") if m] or methods
-    unknown = sorted(set(drop_methods) - set(methods))
+    drop_skip = {m for m in args.drop_skip_methods.split(",") if m}
+    unknown = sorted(drop_skip - set(methods))
     if unknown:
-        sys.exit(f"plan_cells: drop methods not in the registry: {', '.join(unknown)} (known: {', '.join(methods)})")
+        sys.exit(f"plan_cells: drop methods to skip not in the registry: {', '.join(unknown)} "
+                 f"(known: {', '.join(methods)})")
     for s in sets:
         if not os.path.exists(os.path.join(args.frames_dir, s + ".json")):
             sys.exit(f"plan_cells: {os.path.join(args.frames_dir, s + '.json')}: no such frames file")
@@ -104,7 +105,7 @@ def main():
 
     plan = [("shoot", s, m, method) for s in sets for m in models for method in methods]
     plan += [("drop", "drop-" + stem(m), m, method) for m in drop_models for method in methods
-             if method in drop_methods]
+             if method not in drop_skip]
     cells, manifest = [], []
     for scenario, frame_set, model, method in plan:
         part = os.path.join(r, "parts", scenario, frame_set, f"{stem(model)}--{method}")

@@ -12,7 +12,7 @@ line of cells.txt (README.md, "Cells"). Standard library only.
         writes RESULTS_DIR/slurm/{lines.sbatch,submit.sh}: a job array over untimed.txt, then
         one over cells.txt after it, one line a task on one core of its own (Slurm gives a
         task's cores to it alone; --hint=nomultithread keeps a hyperthread sibling out);
-        run submit.sh, then `make merge`
+        run submit.sh, then `make finish` (merge and the steps after the cells)
 Stops at the first command that fails, naming it. Exit status: 0 done, 1 a command failed,
 2 a file or tool is missing.
 """
@@ -36,7 +36,7 @@ echo "$line"
 exec bash -c "$line"
 """
 SLURM_SUBMIT = """#!/bin/bash
-# Submits the untimed commands, then the timed cells once all of them succeeded; then: make merge.
+# Submits the untimed commands, then the timed cells once all of them succeeded; then: make finish.
 set -euo pipefail
 cd {checkout}
 untimed=$(sbatch --parsable {args} --array=1-{n_untimed} {script} {untimed})
@@ -94,7 +94,7 @@ def write_slurm(results_dir, lists, args):
                                     untimed=shlex.quote(os.path.join(results_dir, "untimed.txt")),
                                     cells=shlex.quote(os.path.join(results_dir, "cells.txt"))))
     os.chmod(submit, 0o755)
-    print(f"run_cells: wrote {script} and {submit}: run {submit}, then make merge when the jobs are done",
+    print(f"run_cells: wrote {script} and {submit}: run {submit}, then make finish when the jobs are done",
           file=sys.stderr)
 
 
