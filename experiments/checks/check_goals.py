@@ -86,7 +86,7 @@ def ratio_to(other, limit):
         if mine is None or theirs is None or not mine.ran() or not theirs.ran():
             return None
         r = mine.average() / theirs.average()
-        return (f"{mine.average():.3f} / {theirs.average():.3f} ms = {r:.3f}", f"<= {limit} x {other}",
+        return (f"{mine.average():.4g} / {theirs.average():.4g} ms = {r:.3g}", f"<= {limit} x {other}",
                 r <= limit)
     return check
 
