@@ -10,8 +10,6 @@ ALL_MODELS := torusknot.obj,armadillo.obj,bunny.ply,bunny-closed.obj,golf.obj,te
 
 # QUICK=1: two frame sets, two models (one closed, one a polygon soup), 20 frames, into the
 # build folder, so the committed results/ stay as the last full run left them.
-# The drop scenario runs without `fcl` (FCL's public path): at 0.1 to 1 s a query, its
-# thousands of step queries would take hours, and the shoot scenario already shows how it fails.
 ifeq ($(QUICK),1)
   RESULTS_DIR ?= $(BUILD_DIR)/quick-results
   PAPER_DIR ?= $(BUILD_DIR)/quick-paper
@@ -39,7 +37,8 @@ else
 endif
 # The frames of the single-set targets (bench, sweep, scaling, plots): the first shoot set.
 SHOOT_FRAMES ?= $(FRAMES_DIR)/$(firstword $(SHOOT_SETS)).json
-# The drop runs every method of the registry but these (FCL's public path: hours over the steps).
+# The drop runs every method of the registry but these: FCL's public path, at 0.1 to 1 s a
+# query, would take hours over thousands of steps (the shoot scenario shows how it fails).
 DROP_SKIP_METHODS ?= fcl
 # FCL's public path (0.1 to 1 s a query) runs only this many frames of the shoot sets after the first.
 FCL_EXTRA_FRAMES ?= 20
