@@ -90,7 +90,7 @@ test: deps build
 	rm -rf $(QUICK_PARALLEL_DIR)
 	$(MAKE) --no-print-directory cells run-cells merge QUICK=1 RUN_WITH=parallel RESULTS_DIR=$(QUICK_PARALLEL_DIR)
 	$(PYTHON) experiments/checks/check_same_answers.py $(BUILD_DIR)/quick-results $(QUICK_PARALLEL_DIR)
-	$(PYTHON) -m pytest -q analysis/tests
+	$(PYTHON) -m pytest -q analysis/tests experiments/tests
 
 # Every scenario from scratch: references, every cell, then the rest, into RESULTS_DIR.
 # RUN_WITH=slurm stops after writing the job script: submit it, then `make finish`.
