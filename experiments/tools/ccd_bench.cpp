@@ -235,7 +235,8 @@ std::string frame_rows(const std::string& scenario, const std::vector<Cell>& cel
     const ModelCase& model = *cell.model;
     const std::string head = scenario + "," + model.frame_set + "," + model.mesh.name + "," + cell.method + ",";
     if (cell.status != "ok") {
-      csv << head << "-1,,,,,,,,,,,,,,0," << cell.status << "," << cell.status << ",,,,," << experiments::csv_text(cell.note) << "\n";
+      csv << head << "-1,,,,,,,,,,,,,,0," << cell.status << "," << cell.status << ",,,,,"
+          << experiments::csv_text(cell.note) << "\n";
       continue;
     }
     for (std::size_t k = 0; k < cell.results.size(); ++k) {
@@ -262,7 +263,8 @@ std::string model_rows(const std::string& scenario, const std::vector<Cell>& cel
       << "scenario,frame_set,model,method,triangles,status,build_ms,memory_bytes,bytes_per_triangle,note\n";
   for (const Cell& c : cells) {
     const std::size_t n = c.model->mesh.triangle_count();
-    csv << scenario << ',' << c.model->frame_set << ',' << c.model->mesh.name << ',' << c.method << ',' << n << ',' << c.status << ',';
+    csv << scenario << ',' << c.model->frame_set << ',' << c.model->mesh.name << ',' << c.method << ',' << n << ','
+        << c.status << ',';
     if (c.status == "ok") csv << c.build_ms << ',' << c.memory << ',' << static_cast<double>(c.memory) / n;
     else csv << ",,";
     csv << ',' << experiments::csv_text(c.note) << '\n';
@@ -272,7 +274,7 @@ std::string model_rows(const std::string& scenario, const std::vector<Cell>& cel
 
 // The RSS-CA issues' targets against this run's rows, by the one definition of them,
 // experiments/checks/check_goals.py (`make goals` runs it on a merged results folder).
-// Returns the script's exit status.
+// Returns 0, or 1 when the script failed (a missed target is not a failure).
 int print_goals(const std::string& scenario, const std::vector<Cell>& cells) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("ccd-bench-goals-" + std::to_string(::getpid()));
@@ -380,7 +382,8 @@ int main(int argc, char** argv) {
   try {
     for (Cell& c : cells) classify_cell(c);
     if (!flags.out.empty()) experiments::write_whole_file(flags.out, frame_rows(flags.scenario, cells));
-    if (!flags.models_out.empty()) experiments::write_whole_file(flags.models_out, model_rows(flags.scenario, cells));
+    if (!flags.models_out.empty())
+      experiments::write_whole_file(flags.models_out, model_rows(flags.scenario, cells));
     print_summary(cells);
     return flags.goals ? print_goals(flags.scenario, cells) : 0;
   } catch (const std::exception& e) {
