@@ -46,6 +46,8 @@ FCL_EXTRA_FRAMES ?= 20
 # through), or slurm (writes a job-array script over cells.txt).
 RUN_WITH ?= serial
 PARALLEL_ARGS ?=
+# RUN_WITH=parallel on one machine: timed cells at once, each pinned to a core of its own.
+TIMED_JOBS ?= 1
 # Scaling runs every method of the registry but these (FCL's public path: seconds a query at 1M triangles).
 SCALING_SKIP_METHODS ?= fcl
 # Where the FAST-like keeps its offline preprocessing (baselines/fast/README.md).
@@ -128,7 +130,8 @@ cells: build
 # Runs what `make cells` planned: the untimed commands, then the timed cells (RUN_WITH).
 run-cells:
 	$(PROVENANCE)
-	$(PYTHON) experiments/runners/run_cells.py $(RESULTS_DIR) --with $(RUN_WITH) --parallel-args "$(PARALLEL_ARGS)"
+	$(PYTHON) experiments/runners/run_cells.py $(RESULTS_DIR) --with $(RUN_WITH) --parallel-args "$(PARALLEL_ARGS)" \
+	  --timed-jobs $(TIMED_JOBS)
 
 # The cells' parts into shoot.csv, drop.csv, models.csv and the benchmark JSONs, in plan order.
 merge:

@@ -3,11 +3,13 @@
 line of cells.txt (README.md, "Cells"). Standard library only.
 
     run_cells.py RESULTS_DIR --with serial            one command at a time, in order (default)
-    run_cells.py RESULTS_DIR --with parallel [--parallel-args "..."] [--untimed-jobs N]
+    run_cells.py RESULTS_DIR --with parallel [--parallel-args "..."] [--untimed-jobs N] [--timed-jobs N]
         GNU parallel: the untimed commands on every core (--untimed-jobs, default all of
         each machine's), then the timed cells one at a time per machine (-j1), so no two
         timed cells share a machine; --parallel-args go to both, e.g.
-        "--sshloginfile nodes.txt" for machines that share the checkout
+        "--sshloginfile nodes.txt" for machines that share the checkout. --timed-jobs N > 1
+        (one machine): N timed cells at once, each pinned to a core of its own (taskset -c,
+        core = job slot - 1), so none shares a core with another
     run_cells.py RESULTS_DIR --with slurm [--slurm-args "..."]
         writes RESULTS_DIR/slurm/{lines.sbatch,submit.sh}: a job array over untimed.txt, then
         one over cells.txt after it, one line a task on one core of its own (Slurm gives a
@@ -67,11 +69,15 @@ def run_serial(lists):
 def run_parallel(lists, args):
     if not shutil.which("parallel"):
         sys.exit("run_cells: GNU parallel is missing (make deps installs Debian's `parallel`)")
-    jobs = {"untimed": args.untimed_jobs or "100%", "cells": "1"}
+    if args.timed_jobs > (os.cpu_count() or 1):
+        sys.exit(f"run_cells: --timed-jobs {args.timed_jobs}: more than this machine's {os.cpu_count()} cores")
+    jobs = {"untimed": args.untimed_jobs or "100%", "cells": str(args.timed_jobs)}
+    # GNU parallel quotes the line it puts for {}; {%} is the job slot, 1 to --timed-jobs.
+    template = {"untimed": [], "cells": ["taskset -c $(( {%} - 1 )) bash -c {}"] if args.timed_jobs > 1 else []}
     start = time.time()
     for name, lines in lists:
         cmd = ["parallel", "--will-cite", "--halt", "soon,fail=1", "--wd", os.getcwd(), "-j", jobs[name],
-               *shlex.split(args.parallel_args)]
+               *shlex.split(args.parallel_args), *template[name]]
         print(f"run_cells: {name}: {len(lines)} commands through {' '.join(cmd)}, "
               f"{time.time() - start:.0f} s so far", file=sys.stderr, flush=True)
         if subprocess.run(cmd, input="\n".join(lines) + "\n", text=True).returncode != 0:
@@ -104,6 +110,8 @@ def main():
     ap.add_argument("--with", dest="engine", choices=["serial", "parallel", "slurm"], default="serial")
     ap.add_argument("--parallel-args", default="")
     ap.add_argument("--untimed-jobs", default="", help="GNU parallel -j of the untimed commands (default 100%%)")
+    ap.add_argument("--timed-jobs", type=int, default=1,
+                    help="timed cells at once on this machine, each pinned to its own core (default 1)")
     ap.add_argument("--slurm-args", default="", help="extra sbatch flags, e.g. '--partition=short'")
     args = ap.parse_args()
     lists = [(name, read_lines(os.path.join(args.results_dir, name + ".txt"))) for name in ("untimed", "cells")]
