@@ -10,9 +10,6 @@ import numpy as np  # noqa: E402
 from . import tables, thesis  # noqa: E402
 from .load import method_order, model_order  # noqa: E402
 
-COLORS = {"rssca": "#d62728", "fast": "#1f77b4", "fcl-oriented": "#2ca02c", "fcl": "#9467bd"}
-LABELS = {"rssca": "RSS-CA", "fast": "FAST-like", "fcl-oriented": "FCL (oriented CA)", "fcl": "FCL (continuousCollide)"}
-MARKERS = "osD^vP*Xh"
 
 
 def save(fig, out_dir, name):
@@ -28,24 +25,25 @@ def save(fig, out_dir, name):
     return paths
 
 
-def frames(runs, model, scenario, out_dir):
-    """Time per query of every frame, one line per method (thesis Figures 4.3 to 4.11)."""
+def frames(runs, model, where, methods, out_dir):
+    """Time per query of every frame, one line per method (thesis Figures 4.3 to 4.11); `where`
+    is the shoot frame set or 'drop' (each drop model has its own steps), and names the file."""
     cell = runs[(runs["model"] == model) & (runs["frame"] >= 0)]
     fig, ax = plt.subplots(figsize=(7, 3.2))
     for me in method_order(cell["method"]):
         c = cell[cell["method"] == me].sort_values("frame")
-        ax.plot(c["frame"], c["time_us"] / 1000.0, lw=0.9, color=COLORS.get(me), label=LABELS.get(me, me))
-    na = runs[(runs["model"] == model) & (runs["frame"] < 0)]["method"].tolist()
+        ax.plot(c["frame"], c["time_us"] / 1000.0, lw=0.9, color=methods.color(me), label=methods.label(me))
+    na = method_order(runs[(runs["model"] == model) & (runs["frame"] < 0)]["method"])
     ax.set_yscale("log")
-    ax.set_xlabel("frame" if scenario == "shoot" else "step query (all drops in sequence)")
+    ax.set_xlabel("step query (all drops in sequence)" if where == "drop" else "frame")
     ax.set_ylabel("time per query (ms)")
-    title = f"{scenario}: {thesis.pretty(model)} vs {thesis.pretty(model)}"
+    title = f"{where}: {thesis.pretty(model)} vs {thesis.pretty(model)}"
     if na:
-        title += "  (not applicable: " + ", ".join(LABELS.get(m, m) for m in na) + ")"
+        title += "  (not applicable: " + ", ".join(methods.label(m) for m in na) + ")"
     ax.set_title(title, fontsize=9)
     ax.grid(True, which="major", alpha=0.3)
     ax.legend(fontsize=7, loc="best")
-    return save(fig, out_dir, f"frames-{scenario}-{thesis.pretty(model)}")
+    return save(fig, out_dir, f"frames-{where}-{thesis.pretty(model)}")
 
 
 def pareto(points):
@@ -57,10 +55,13 @@ def pareto(points):
     return sorted(idx, key=lambda i: points[i][0])
 
 
-def speed_accuracy(shoot, sweep, out_dir):
-    """Mean time per query against the median time-of-contact error, per model; one point per
-    method from shoot.csv, or one curve per method over the settings of sweep-frames.csv when present.
+def speed_accuracy(shoot, sweep, methods, out_dir, frame_set):
+    """Mean time per query against the median time-of-contact error, per model, on one frame set;
+    one point per method from shoot.csv, or one curve per method over the settings of
+    sweep-frames.csv when it ran on this set (sweep: its rows of the set, None when none).
     The Pareto front (no other point both faster and more accurate) is the dashed line."""
+    if sweep is not None and sweep.empty:
+        sweep = None
     if sweep is not None:
         # The accuracy knobs only: thresholds (RSS-CA, FAST-like) and FCL's bounding volume;
         # the other settings are the ablation's.
@@ -93,8 +94,8 @@ def speed_accuracy(shoot, sweep, out_dir):
                 labels.append(f"{me} {st}")
                 ax.annotate(f"{share:.0%}", (x, y), fontsize=6, xytext=(3, 3), textcoords="offset points")
             order = np.argsort(xs)
-            ax.plot(np.array(xs)[order], np.array(ys)[order], marker="o", ms=4, lw=1, color=COLORS.get(me),
-                    label=LABELS.get(me, me))
+            ax.plot(np.array(xs)[order], np.array(ys)[order], marker="o", ms=4, lw=1, color=methods.color(me),
+                    label=methods.label(me))
         front = pareto(pts)
         if front:
             ax.plot([pts[i][0] for i in front], [pts[i][1] for i in front], "k--", lw=0.8, alpha=0.7,
@@ -110,22 +111,21 @@ def speed_accuracy(shoot, sweep, out_dir):
         ax.set_ylabel("mean time per query (ms)", fontsize=8)
     for ax in axes[-1, :]:
         ax.set_xlabel(r"median $|t_c - t_{thr}|$", fontsize=8)
-    h, l = axes.flat[0].get_legend_handles_labels()
     allh = {}
     for ax in axes.flat:
         for hh, ll in zip(*ax.get_legend_handles_labels()):
             allh.setdefault(ll, hh)
     fig.legend(list(allh.values()), list(allh.keys()), loc="lower center", ncol=len(allh), fontsize=7,
                bbox_to_anchor=(0.5, -0.04))
-    fig.suptitle("speed against accuracy (labels: share of correct answers)"
-                 + ("" if sweep is not None else "; one point per method: no settings sweep yet"), fontsize=9)
+    fig.suptitle(f"{frame_set}: speed against accuracy (labels: share of correct answers)"
+                 + ("" if sweep is not None else "; one point per method: no settings sweep on this set"), fontsize=9)
     fig.tight_layout()
-    return save(fig, out_dir, "speed-accuracy")
+    return save(fig, out_dir, f"speed-accuracy-{frame_set}")
 
 
 def settled_stage(runs):
-    """The stage that settled each RSS-CA query: 1 (spheres), 2 (upper bound), 3 (exact)."""
-    r = runs[(runs["method"] == "rssca") & (runs["frame"] >= 0)].copy()
+    """The stage that settled each query of the thesis' RSS-CA: 1 (spheres), 2 (upper bound), 3 (exact)."""
+    r = runs[(runs["method"] == thesis.METHOD) & (runs["frame"] >= 0)].copy()
     r["stage"] = np.where(r["iterations_exact"] > 0, 3, np.where(r["iterations_upper"] > 0, 2, 1))
     return r
 
@@ -186,7 +186,7 @@ def ablation(sweep, out_dir):
         print("analysis: note: sweep-frames.csv absent; the ablation and the speed-accuracy curves are not drawn "
               "(the speed-accuracy figure shows one point per method)")
         return None
-    r = sweep[(sweep["method"] == "rssca") & (sweep["frame"] >= 0)]
+    r = sweep[(sweep["method"] == thesis.METHOD) & (sweep["frame"] >= 0)]
     if r.empty:
         print("analysis: note: sweep-frames.csv has no rssca rows; ablation skipped")
         return None
@@ -204,10 +204,10 @@ def ablation(sweep, out_dir):
     return save(fig, out_dir, "ablation")
 
 
-def scaling(shoot, models, scaling_df, out_dir):
+def scaling(shoot, models, scaling_df, methods, out_dir):
     """Mean time per query and memory against triangles, log-log, one line per method and model
     family: over scaling.csv's families when present, else over the benchmark's models
-    (shoot.csv, models.csv) as one family."""
+    (shoot.csv and models.csv of one frame set) as one family."""
     if scaling_df is not None:
         t = scaling_df[scaling_df["mean_ms"].notna()].copy()
         if "family" not in t.columns:
@@ -227,16 +227,16 @@ def scaling(shoot, models, scaling_df, out_dir):
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
     for me in method_order(t["method"]):
         for fam in families:
-            label = LABELS.get(me, me) + (f" ({fam})" if fam else "")
+            label = methods.label(me) + (f" ({fam})" if fam else "")
             c = t[(t["method"] == me) & (t["family"] == fam)].sort_values("triangles")
             if not c.empty:
-                axes[0].plot(c["triangles"], c["avg_ms"], styles[fam], marker=markers[fam], ms=4, color=COLORS.get(me),
+                axes[0].plot(c["triangles"], c["avg_ms"], styles[fam], marker=markers[fam], ms=4, color=methods.color(me),
                              label=label)
             if mem is not None:
                 c = mem[(mem["method"] == me) & (mem["family"] == fam)].sort_values("triangles")
                 if not c.empty:
                     axes[1].plot(c["triangles"], c["memory_bytes"].astype(float) / 1e6, styles[fam], marker=markers[fam],
-                                 ms=4, color=COLORS.get(me), label=label)
+                                 ms=4, color=methods.color(me), label=label)
     for ax, yl in zip(axes, ["mean time per query (ms)", "memory (MB)"]):
         ax.set_xscale("log")
         ax.set_yscale("log")
@@ -250,20 +250,27 @@ def scaling(shoot, models, scaling_df, out_dir):
 
 
 def write_all(res, out_dir, models_dir=None, shoot_frames=None):
+    """Per shoot frame set: frames-SET-MODEL and speed-accuracy-SET; frames-drop-MODEL; the
+    thesis' RSS-CA stages, the ablation and the scaling on the thesis' frame set."""
     made = []
-    for m in model_order(res.shoot["model"]):
-        made += frames(res.shoot, m, "shoot", out_dir)
+    ts = tables.thesis_set(res.shoot)
+    for fs in tables.shoot_sets(res.shoot):
+        runs = tables.of_set(res.shoot, fs)
+        for m in model_order(runs["model"]):
+            made += frames(runs, m, fs, res.methods, out_dir)
+        sweep = tables.of_set(res.sweep, fs) if res.sweep is not None else None
+        made += speed_accuracy(runs, sweep, res.methods, out_dir, fs)
     if res.drop is not None:
         for m in model_order(res.drop["model"]):
-            made += frames(res.drop, m, "drop", out_dir)
+            made += frames(res.drop, m, "drop", res.methods, out_dir)
     else:
         print("analysis: note: drop.csv absent; drop figures skipped")
-    made += speed_accuracy(res.shoot, res.sweep, out_dir)
-    made += rssca_stages(res.shoot, res.drop, out_dir)
+    thesis_runs = tables.of_set(res.shoot, ts)
+    made += rssca_stages(thesis_runs, res.drop, out_dir)
     made += ablation(res.sweep, out_dir) or []
     if res.scaling is None:
         print("analysis: note: scaling.csv absent; the scaling figure uses the benchmark's models")
-    made += scaling(res.shoot, res.models, res.scaling, out_dir)
+    made += scaling(thesis_runs, tables.memory_of_set(res.models, ts), res.scaling, res.methods, out_dir)
     if models_dir:
         from . import query_picture
         p = query_picture.draw(res, models_dir, shoot_frames, out_dir)

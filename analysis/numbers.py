@@ -7,16 +7,20 @@ import re
 import numpy as np
 
 from . import tables, thesis
-from .load import METHODS
 
 KNOWN_MODELS = ["torusknot.obj", "armadillo.obj", "bunny.ply", "bunny-closed.obj", "golf.obj", "teapot.obj",
                 "dragon.ply", "car.stl"]
+# The shoot frame sets of scenario.md: their macros exist (n/a) even when a run lacks the set.
+KNOWN_SETS = ["shoot-1", "shoot-2", "shoot-3", "shoot-4"]
+DIGITS = ["Zero", "One", "Two", "Three", "Four", "Five", "Six", "Seven", "Eight", "Nine"]
 
 
 def cs(name):
-    """A macro-name part: 'bunny-closed.obj' -> 'BunnyClosed', 'fcl-oriented' -> 'FclOriented'."""
+    """A macro-name part (letters only): 'bunny-closed.obj' -> 'BunnyClosed', 'fcl-oriented' ->
+    'FclOriented', 'shoot-3' -> 'ShootThree' (digits spelt out)."""
     name = name.rsplit(".", 1)[0] if "." in name else name
-    return "".join(p.capitalize() for p in re.split(r"[^A-Za-z]+", name) if p)
+    name = re.sub(r"[0-9]", lambda d: "-" + DIGITS[int(d.group())] + "-", name)
+    return "".join(p[:1].upper() + p[1:].lower() for p in re.split(r"[^A-Za-z]+", name) if p)
 
 
 def num(x, kind="g"):
@@ -47,6 +51,7 @@ class Macros:
 
     def __setitem__(self, name, value):
         assert re.fullmatch(r"[A-Za-z]+", name), name
+        assert name not in self.items, f"macro {name} defined twice"
         self.items[name] = value
 
     def tex(self):
@@ -59,10 +64,7 @@ class Macros:
         return "".join(out)
 
 
-def compute(res, results_dir_tex):
-    M = Macros()
-    M["resultsdir"] = results_dir_tex
-    m = res.machine
+def machine_macros(M, m):
     M["MachineCPU"] = tex_text(m.get("cpu", "n/a"))
     M["MachineCores"] = num(m.get("cores", float("nan")), "int")
     M["MachineMemoryGB"] = num(m.get("memory_bytes", float("nan")) / 2 ** 30)
@@ -76,38 +78,79 @@ def compute(res, results_dir_tex):
     M["FclVersion"] = tex_text(m.get("packages", {}).get("libfcl-dev", "n/a"))
     M["ThesisMachine"] = tex_text(thesis.MACHINE)
 
-    shoot = tables.cell_summary(res.shoot)
-    drop = tables.cell_summary(res.drop) if res.drop is not None else None
-    mem = res.models.set_index(["model", "method"])
-    models_present = list(dict.fromkeys(res.models["model"]))
-    all_models = KNOWN_MODELS + [x for x in models_present if x not in KNOWN_MODELS]
-    M["NModels"] = num(len(models_present), "int")
-    ran = shoot[shoot["status"] == "ok"]
-    M["NShootFrames"] = num(ran["frames"].max() if len(ran) else float("nan"), "int")
 
-    for sc, s in [("Shoot", shoot), ("Drop", drop)]:
-        for mo in all_models:
-            for me in METHODS:
-                g = (lambda c: tables.get(s, mo, me, c)) if s is not None else (lambda c: float("nan"))
-                k = cs(me) + cs(mo)
-                M[f"{sc}AvgMs{k}"] = num(g("avg_ms"))
-                M[f"{sc}WorstMs{k}"] = num(g("worst_ms"))
-                M[f"{sc}Frames{k}"] = num(g("frames"), "int")
-                M[f"{sc}Correct{k}"] = num(g("correct"), "int")
-                M[f"{sc}Missed{k}"] = num(g("missed"), "int")
-                M[f"{sc}Early{k}"] = num(g("early"), "int")
-                M[f"{sc}Late{k}"] = num(g("late"), "int")
-                M[f"{sc}Contacts{k}"] = num(g("contacts"), "int")
-    for mo in all_models:
-        for me in METHODS:
+def cell_macros(M, prefix, summary, models, methods):
+    """PREFIX{AvgMs,WorstMs,Frames,Correct,Missed,Early,Late,Contacts}METHODMODEL of one frame set
+    (or the drop), n/a where the cell did not run."""
+    for mo in models:
+        for me in methods:
+            g = lambda c: tables.get(summary, mo, me, c) if summary is not None else float("nan")
             k = cs(me) + cs(mo)
-            ok = (mo, me) in mem.index and mem.loc[(mo, me), "status"] == "ok"
-            M[f"MemMB{k}"] = num(mem.loc[(mo, me), "memory_bytes"] / 1e6) if ok else "n/a"
-            M[f"BytesPerTri{k}"] = num(mem.loc[(mo, me), "bytes_per_triangle"]) if ok else "n/a"
-        tri = res.models.loc[res.models["model"] == mo, "triangles"]
-        M[f"Triangles{cs(mo)}"] = num(tri.iloc[0], "int") if len(tri) else "n/a"
+            for name, col, kind in [("AvgMs", "avg_ms", "g"), ("WorstMs", "worst_ms", "g"), ("Frames", "frames", "int"),
+                                    ("Correct", "correct", "int"), ("Missed", "missed", "int"),
+                                    ("Early", "early", "int"), ("Late", "late", "int"), ("Contacts", "contacts", "int")]:
+                M[f"{prefix}{name}{k}"] = num(g(col), kind)
 
-    # the thesis' own numbers
+
+def ratio_macros(M, prefix, ratios, models, methods):
+    """Every method over RSS-CA on one frame set (or the drop), per model and as a range over
+    the models: PREFIX{Speedup,WorstRatio,MemRatio}METHOD{MODEL,Min,Max}."""
+    for me in methods:
+        if me == thesis.METHOD:
+            continue
+        r = ratios[ratios["method"] == me].set_index("model") if ratios is not None and len(ratios) else None
+        for name, col in [("Speedup", "time_ratio"), ("WorstRatio", "worst_ratio"), ("MemRatio", "memory_ratio")]:
+            have = r is not None and col in r.columns
+            for mo in models:
+                M[f"{prefix}{name}{cs(me)}{cs(mo)}"] = num(r.loc[mo, col]) if have and mo in r.index else "n/a"
+            v = r[col].dropna() if have else []
+            M[f"{prefix}{name}{cs(me)}Min"] = num(v.min() if len(v) else np.nan)
+            M[f"{prefix}{name}{cs(me)}Max"] = num(v.max() if len(v) else np.nan)
+
+
+def frame_set_macros(M, sets_table, sets, methods):
+    """What each shoot frame set does to each method, over the models (tables.table_frame_sets):
+    SET{METHOD}{Models,Frames,NotCorrect,AvgMs,WorstMs,SlowdownMax,SlowdownModel}."""
+    t = sets_table.set_index(["frame_set", "method"]) if len(sets_table) else None
+    for fs in sets:
+        for me in methods:
+            have = t is not None and (fs, me) in t.index
+            g = lambda c: t.loc[(fs, me), c] if have else float("nan")
+            k = cs(fs) + cs(me)
+            M[f"{k}Models"] = num(g("models"), "int")
+            M[f"{k}Frames"] = num(g("frames"), "int")
+            M[f"{k}NotCorrect"] = num(g("not_correct"), "int")
+            M[f"{k}AvgMs"] = num(g("avg_ms"))
+            M[f"{k}WorstMs"] = num(g("worst_ms"))
+            M[f"{k}SlowdownMax"] = num(g("slowdown_max"))
+            M[f"{k}SlowdownModel"] = tex_text(thesis.pretty(g("slowdown_model"))) if have and g("slowdown_model") else "n/a"
+            M[f"{k}Note"] = tex_text(g("coverage")) if have else ""
+
+
+def total_macros(M, prefix, summary, methods):
+    """PREFIXTotalMETHOD{Frames,Contacts,Correct,...}: a method's answers summed over the models."""
+    for me in methods:
+        r = summary[(summary["method"] == me) & (summary["status"] == "ok")] if summary is not None else None
+        tot = lambda c: r[c].sum() if r is not None and c in r.columns and len(r) else float("nan")
+        k = f"{prefix}Total{cs(me)}"
+        M[f"{k}Frames"] = num(tot("frames"), "int")
+        M[f"{k}Contacts"] = num(tot("contacts"), "int")
+        M[f"{k}Correct"] = num(tot("correct"), "int")
+        M[f"{k}Missed"] = num(tot("missed"), "int")
+        M[f"{k}Early"] = num(tot("early"), "int")
+        M[f"{k}Late"] = num(tot("late"), "int")
+        M[f"{k}False"] = num(tot("false_contact"), "int")
+        M[f"{k}NotCorrect"] = num(tot("frames") - tot("correct"), "int")
+        M[f"{k}MissedPct"] = num(tot("missed") / tot("contacts") if tot("contacts") else float("nan"), "pct")
+        M[f"{k}Models"] = num(len(r) if r is not None else float("nan"), "int")
+        have = r is not None and len(r)
+        M[f"{prefix}MaxTocErr{cs(me)}"] = num(r["toc_err_max"].max() if have else float("nan"), "e")
+        M[f"{prefix}MedianTocErr{cs(me)}"] = num(r["toc_err_median"].median() if have else float("nan"), "e")
+        M[f"{prefix}MaxDistance{cs(me)}"] = num(r["distance_max"].max() if have else float("nan"))
+
+
+def thesis_macros(M):
+    """The thesis' own numbers (thesis.py), which do not depend on what ran here."""
     for mo, th in list(thesis.SHOOT.items()) + list(thesis.NONMANIFOLD.items()):
         for key in ["rssca_avg", "rssca_worst", "fast_avg", "fast_worst", "rssca_mb", "fast_mb", "triangles", "hulls"]:
             if key in th:
@@ -115,88 +158,92 @@ def compute(res, results_dir_tex):
     for mo, th in thesis.DROP.items():
         for key in ["rssca_avg", "rssca_worst", "fast_avg", "fast_worst"]:
             M[f"ThesisDrop{cs(key)}{cs(mo)}"] = num(th[key])
+        M[f"ThesisDropSpeedupFast{cs(mo)}"] = num(th["fast_avg"] / th["rssca_avg"])
+    for mo, th in thesis.SHOOT.items():
+        M[f"ThesisSpeedupFast{cs(mo)}"] = num(th["fast_avg"] / th["rssca_avg"])
+        M[f"ThesisMemRatioFast{cs(mo)}"] = num(th["fast_mb"] / th["rssca_mb"])
     M["ThesisSpeedupMin"], M["ThesisSpeedupMax"] = num(thesis.SPEEDUP_RANGE[0]), num(thesis.SPEEDUP_RANGE[1])
     M["ThesisMemMin"], M["ThesisMemMax"] = num(thesis.MEMORY_RANGE[0]), num(thesis.MEMORY_RANGE[1])
 
-    # claims: ratios per model and their ranges
-    claims = tables.table_claims(res.shoot, res.models, res.drop)
-    cl = claims[claims["scenario"] == "shoot"].set_index("model")
-    for mo in all_models:
-        for col, name in [("speedup_fast", "SpeedupFast"), ("thesis_speedup_fast", "ThesisSpeedupFast"),
-                          ("memory_fast", "MemRatioFast"), ("thesis_memory_fast", "ThesisMemRatioFast"),
-                          ("speedup_fcl", "SpeedupFcl"), ("speedup_fcl_oriented", "SpeedupFclOriented"),
-                          ("memory_fcl", "MemRatioFcl"), ("worst_fast", "WorstRatioFast")]:
-            M[f"{name}{cs(mo)}"] = num(cl.loc[mo, col]) if mo in cl.index else "n/a"
-    for mo, th in thesis.SHOOT.items():  # the thesis' ratios do not depend on what ran here
-        M[f"ThesisSpeedupFast{cs(mo)}"] = num(th["fast_avg"] / th["rssca_avg"])
-        M[f"ThesisMemRatioFast{cs(mo)}"] = num(th["fast_mb"] / th["rssca_mb"])
+
+def claims_macros(M, claims):
+    """The FAST-like against RSS-CA where the thesis claims a range: how many closed models and
+    how many fall in the thesis' ranges (the per-model ratios are ratio_macros')."""
+    cl = claims[claims["scenario"] == "shoot"]
     sf = cl["speedup_fast"].dropna()
     M["NFastModels"] = num(len(sf), "int")
     M["NFastFaster"] = num(int((sf < 1).sum()), "int")
-    M["SpeedupFastMin"], M["SpeedupFastMax"] = num(sf.min() if len(sf) else np.nan), num(sf.max() if len(sf) else np.nan)
     M["FastFasterMin"] = num(1 / sf.max() if len(sf) else np.nan)
     M["FastFasterMax"] = num(1 / sf.min() if len(sf) else np.nan)
     mf = cl["memory_fast"].dropna()
-    M["MemRatioFastMin"], M["MemRatioFastMax"] = num(mf.min() if len(mf) else np.nan), num(mf.max() if len(mf) else np.nan)
     M["NMemInThesisRange"] = num(int(((mf >= thesis.MEMORY_RANGE[0]) & (mf <= thesis.MEMORY_RANGE[1])).sum()), "int")
     M["NSpeedupInThesisRange"] = num(int(((sf >= thesis.SPEEDUP_RANGE[0]) & (sf <= thesis.SPEEDUP_RANGE[1])).sum()), "int")
-    for col, name in [("speedup_fcl", "SpeedupFcl"), ("speedup_fcl_oriented", "SpeedupFclOriented"),
-                      ("memory_fcl", "MemRatioFcl")]:
-        v = cl[col].dropna()
-        M[f"{name}Min"] = num(v.min() if len(v) else np.nan)
-        M[f"{name}Max"] = num(v.max() if len(v) else np.nan)
-    if res.drop is not None:
-        dc = claims[claims["scenario"] == "drop"].set_index("model")
-        for mo in all_models:
-            M[f"DropSpeedupFast{cs(mo)}"] = num(dc.loc[mo, "speedup_fast"]) if mo in dc.index else "n/a"
-            M[f"DropSpeedupFclOriented{cs(mo)}"] = num(dc.loc[mo, "speedup_fcl_oriented"]) if mo in dc.index else "n/a"
-            M[f"ThesisDropSpeedupFast{cs(mo)}"] = num(dc.loc[mo, "thesis_speedup_fast"]) if mo in dc.index else "n/a"
-    else:
-        for mo in all_models:
-            M[f"DropSpeedupFast{cs(mo)}"] = M[f"DropSpeedupFclOriented{cs(mo)}"] = "n/a"
-            M[f"ThesisDropSpeedupFast{cs(mo)}"] = "n/a"
-    for mo, th in thesis.DROP.items():
-        M[f"ThesisDropSpeedupFast{cs(mo)}"] = num(th["fast_avg"] / th["rssca_avg"])
 
-    # accuracy totals per method over the shoot scenario
-    for me in METHODS:
-        r = shoot[(shoot["method"] == me) & (shoot["status"] == "ok")]
-        tot = lambda c: r[c].sum() if c in r.columns and len(r) else float("nan")
-        k = cs(me)
-        M[f"Total{k}Frames"] = num(tot("frames"), "int")
-        M[f"Total{k}Contacts"] = num(tot("contacts"), "int")
-        M[f"Total{k}Correct"] = num(tot("correct"), "int")
-        M[f"Total{k}Missed"] = num(tot("missed"), "int")
-        M[f"Total{k}Early"] = num(tot("early"), "int")
-        M[f"Total{k}Late"] = num(tot("late"), "int")
-        M[f"Total{k}False"] = num(tot("false_contact"), "int")
-        M[f"Total{k}NotCorrect"] = num(tot("frames") - tot("correct"), "int")
-        M[f"Total{k}MissedPct"] = num(tot("missed") / tot("contacts") if tot("contacts") else float("nan"), "pct")
-        M[f"Total{k}Models"] = num(len(r), "int")
-        M[f"MaxTocErr{k}"] = num(r["toc_err_max"].max() if len(r) else float("nan"), "e")
-        M[f"MedianTocErr{k}"] = num(r["toc_err_median"].median() if len(r) else float("nan"), "e")
-        M[f"MaxDistance{k}"] = num(r["distance_max"].max() if len(r) else float("nan"))
-    if drop is not None:
-        for me in METHODS:
-            r = drop[(drop["method"] == me) & (drop["status"] == "ok")]
-            M[f"DropTotal{cs(me)}NotCorrect"] = num((r["frames"] - r["correct"]).sum() if len(r) else float("nan"), "int")
-            M[f"DropTotal{cs(me)}Frames"] = num(r["frames"].sum() if len(r) else float("nan"), "int")
 
-    # RSS-CA's stages
+def stage_macros(M, prefix, runs):
+    """PREFIXStage{One,Two,Three}Pct: the share of the thesis' RSS-CA queries each stage settled."""
     from .figures import settled_stage
-    st = settled_stage(res.shoot)
+    st = settled_stage(runs) if runs is not None else None
     for i, w in [(1, "One"), (2, "Two"), (3, "Three")]:
-        M[f"ShootStage{w}Pct"] = num((st["stage"] == i).mean() if len(st) else float("nan"), "pct")
-    if res.drop is not None:
-        sd = settled_stage(res.drop)
-        for i, w in [(1, "One"), (2, "Two"), (3, "Three")]:
-            M[f"DropStage{w}Pct"] = num((sd["stage"] == i).mean() if len(sd) else float("nan"), "pct")
+        M[f"{prefix}Stage{w}Pct"] = num((st["stage"] == i).mean() if st is not None and len(st) else float("nan"), "pct")
+
+
+def compute(res, results_dir_tex):
+    """Every macro. Shoot macros without a set name are the thesis' frame set's (shoot-1);
+    per-set ones carry the set (ShootThree...). Every registered method gets the same macros."""
+    M = Macros()
+    M["resultsdir"] = results_dir_tex
+    machine_macros(M, res.machine)
+    methods = res.methods.order(list(res.methods.names) + list(res.shoot["method"]))
+    models_present = list(dict.fromkeys(res.models["model"]))
+    all_models = KNOWN_MODELS + [x for x in models_present if x not in KNOWN_MODELS]
+    sets = tables.shoot_sets(res.shoot)
+    ts = tables.thesis_set(res.shoot)
+    M["NModels"] = num(len(models_present), "int")
+    M["ThesisSet"] = tex_text(ts)
+    M["NShootSets"] = num(len(sets), "int")
+    M["ShootSets"] = tex_text(", ".join(sets))
+
+    summaries = {fs: tables.cell_summary(tables.of_set(res.shoot, fs)) for fs in sets}
+    drop = tables.cell_summary(res.drop) if res.drop is not None else None
+    for fs in KNOWN_SETS + [x for x in sets if x not in KNOWN_SETS]:
+        cell_macros(M, cs(fs), summaries.get(fs), all_models, methods)
+        ran = summaries[fs][summaries[fs]["status"] == "ok"] if fs in summaries else None
+        M[f"N{cs(fs)}Frames"] = num(ran["frames"].max() if ran is not None and len(ran) else np.nan, "int")
+        r = tables.table_ratios(tables.of_set(res.shoot, fs), tables.memory_of_set(res.models, fs)) if fs in sets else None
+        ratio_macros(M, "" if fs == ts else cs(fs), r, all_models, methods)
+    M["NShootFrames"] = M.items[f"N{cs(ts)}Frames"]
+    cell_macros(M, "Drop", drop, all_models, methods)
+    ratio_macros(M, "Drop", tables.table_ratios(res.drop) if res.drop is not None else None, all_models, methods)
+    frame_set_macros(M, tables.table_frame_sets(res.shoot), KNOWN_SETS + [x for x in sets if x not in KNOWN_SETS],
+                     methods)
+
+    mem = tables.memory_of_set(res.models, ts).set_index(["model", "method"])
+    for mo in all_models:
+        for me in methods:
+            k = cs(me) + cs(mo)
+            ok = (mo, me) in mem.index and mem.loc[(mo, me), "status"] == "ok"
+            M[f"MemMB{k}"] = num(mem.loc[(mo, me), "memory_bytes"] / 1e6) if ok else "n/a"
+            M[f"BytesPerTri{k}"] = num(mem.loc[(mo, me), "bytes_per_triangle"]) if ok else "n/a"
+        tri = res.models.loc[res.models["model"] == mo, "triangles"]
+        M[f"Triangles{cs(mo)}"] = num(tri.iloc[0], "int") if len(tri) else "n/a"
+
+    thesis_macros(M)
+    claims_macros(M, tables.table_claims(tables.of_set(res.shoot, ts), tables.memory_of_set(res.models, ts), res.drop))
+    total_macros(M, "", summaries[ts], methods)
+    total_macros(M, "Drop", drop, methods)
+    stage_macros(M, "Shoot", tables.of_set(res.shoot, ts))
+    stage_macros(M, "Drop", res.drop)
 
     M["havedrop"] = res.drop is not None
     M["havepieces"] = res.pieces is not None
     M["havesweep"] = res.sweep is not None
     M["havestability"] = res.stability is not None
     M["havescaling"] = res.scaling is not None
+    for me in methods:  # \ifhaveMETHOD: the method has rows (the paper declares the ones it guards)
+        M[f"have{cs(me)}"] = bool((res.shoot["method"] == me).any())
+    for fs in KNOWN_SETS + [x for x in sets if x not in KNOWN_SETS]:
+        M[f"have{cs(fs)}"] = fs in sets
     return M
 
 

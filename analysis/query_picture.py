@@ -132,7 +132,7 @@ def view_perpendicular(ax, n):
 
 
 def choose(shoot, prefer="torusknot.obj"):
-    r = shoot[(shoot["method"] == "rssca") & (shoot["collide"] == 1) & (shoot["frame"] >= 0)]
+    r = shoot[(shoot["method"] == thesis.METHOD) & (shoot["collide"] == 1) & (shoot["frame"] >= 0)]
     if r.empty:
         return None
     models = [prefer] if prefer in set(r["model"]) else [m for m in r["model"].unique() if m.endswith(".obj")]
@@ -142,9 +142,11 @@ def choose(shoot, prefer="torusknot.obj"):
 
 
 def draw(res, models_dir, frames_path, out_dir, max_tris=12000):
-    row = choose(res.shoot)
+    """The picture of one query of the frames file's set (its stem: shoot-1.json is shoot-1)."""
+    frame_set = os.path.splitext(os.path.basename(frames_path))[0]
+    row = choose(res.shoot[res.shoot["frame_set"] == frame_set])
     if row is None:
-        print("analysis: note: no RSS-CA contact on an OBJ model in shoot.csv; query picture skipped")
+        print(f"analysis: note: no RSS-CA contact on an OBJ model of {frame_set} in shoot.csv; query picture skipped")
         return None
     model = row["model"]
     if not os.path.exists(frames_path):
@@ -179,7 +181,7 @@ def draw(res, models_dir, frames_path, out_dir, max_tris=12000):
     ax.plot(path[:, 0], path[:, 1], path[:, 2], "k:", lw=1)
     view_perpendicular(ax, path[1] - path[0])
     ax.set_box_aspect(None, zoom=1.5)
-    ax.set_title(f"{thesis.pretty(model)}, shoot-1 frame {int(row['frame'])}: fixed (yellow), moving at t=0 (red),\n"
+    ax.set_title(f"{thesis.pretty(model)}, {frame_set} frame {int(row['frame'])}: fixed (yellow), moving at t=0 (red),\n"
                  f"t=1 (blue) and RSS-CA's t_c={tc:.4f} (green)" + (f"; 1 triangle in {stride} drawn" if stride > 1 else ""),
                  fontsize=8)
     ax.set_axis_off()

@@ -1,9 +1,10 @@
 """The numbers the thesis (../shared/thesis.txt, chapter 4) reports, transcribed once here.
 These are the claims; everything measured comes from the results CSVs.
 
-Model mapping: the thesis' bunny in Table 4.1 is a closed one (FAST needs a 2-manifold), so
-it is compared with bunny-closed.obj; its dynamic bunny (Table 4.2) with bunny.ply, as the
-suite's drop scenario runs it.
+Model mapping: the thesis' bunny is a closed one (FAST needs a 2-manifold), so it is compared
+with bunny-closed.obj, in Table 4.1 and in the dynamic simulation of Table 4.2 alike.
+Method mapping: the thesis' "our method" is the suite's `rssca`, its FAST the FAST-like `fast`.
+Frame set: the thesis' benchmark is shoot-1 (scenario.md); the claims are compared there.
 Table 4.2 of the thesis swaps two cells against its text (it lists FAST's torus knot worst
 time as bunny's average); the text's values are used: torus knot FAST 17.88 ms average,
 363.23 ms worst; bunny FAST 20.8 ms average, 299.76 ms worst."""
@@ -29,9 +30,13 @@ NONMANIFOLD = {
 DROP = {
     "torusknot.obj": dict(name="torus knot", rssca_avg=8.13, rssca_worst=28.6, fast_avg=17.88, fast_worst=363.23,
                           speedup_text=2.2),
-    "bunny.ply": dict(name="bunny", rssca_avg=7.6, rssca_worst=39.4, fast_avg=20.8, fast_worst=299.76,
+    "bunny-closed.obj": dict(name="bunny", rssca_avg=7.6, rssca_worst=39.4, fast_avg=20.8, fast_worst=299.76,
                       speedup_text=2.7),
 }
+# The suite's methods and frame set that stand for the thesis' (see the docstring).
+METHOD = "rssca"
+FAST_METHOD = "fast"
+SHOOT_SET = "shoot-1"
 # The summary claims of chapter 4 / 5 as the issue states them.
 SPEEDUP_RANGE = (2.0, 3.8)
 MEMORY_RANGE = (3.0, 4.0)

@@ -28,8 +28,8 @@ def test_every_figure_written(res, tmp_path):
     out = tmp_path / "figures"
     made = figures.write_all(res, str(out), str(models), str(tmp_path / "shoot-1.json"))
     names = {os.path.basename(p) for p in made}
-    for n in ["frames-shoot-golf", "frames-shoot-teapot", "frames-drop-golf", "speed-accuracy", "rssca-stages",
-              "scaling", "query-golf"]:
+    for n in ["frames-shoot-1-golf", "frames-shoot-1-teapot", "frames-shoot-3-golf", "frames-drop-golf",
+              "speed-accuracy-shoot-1", "speed-accuracy-shoot-3", "rssca-stages", "scaling", "query-golf"]:
         for ext in ("png", "pdf"):
             assert f"{n}.{ext}" in names
     assert "ablation.png" not in names          # no sweep-frames.csv: skipped
@@ -38,7 +38,7 @@ def test_every_figure_written(res, tmp_path):
 
 
 def test_settled_stage(res):
-    s = figures.settled_stage(res.shoot)
+    s = figures.settled_stage(res.shoot[res.shoot["frame_set"] == "shoot-1"])
     # golf: exact, exact, spheres only; teapot: exact, spheres only
     assert list(s["stage"]) == [3, 3, 1, 3, 1]
 
@@ -52,14 +52,21 @@ def test_numbers(res, tmp_path):
     numbers.write(res, str(path), res.dir)
     tex = path.read_text()
     want = {"SpeedupFastGolf": "0.500", "MemRatioFastGolf": "3.00", "SpeedupFclGolf": "100",
-            "ShootAvgMsRsscaGolf": "2.00", "ShootWorstMsFclGolf": "300", "NFastFaster": "1", "NFastModels": "1",
+            "ShootOneAvgMsRsscaGolf": "2.00", "ShootOneWorstMsFclGolf": "300", "NFastFaster": "1", "NFastModels": "1",
             "TotalRsscaCorrect": "5", "TotalRsscaFrames": "5", "TotalFclMissed": "1", "TotalFclContacts": "2",
             "TotalFclMissedPct": "50", "ShootStageOnePct": "40", "ShootStageThreePct": "60",
             "DropSpeedupFastGolf": "4.00", "ThesisSpeedupFastGolf": "2.49", "MachineCores": "4",
-            "MachineMemoryGB": "8.00", "MemMBFastTeapot": "n/a", "ShootAvgMsRsscaTorusknot": "n/a"}
+            "MachineMemoryGB": "8.00", "MemMBFastTeapot": "n/a", "ShootOneAvgMsRsscaTorusknot": "n/a",
+            # per frame set (shoot-3: golf only, see test_tables' hand computations)
+            "ShootThreeAvgMsRsscaGolf": "6.00", "ShootThreeSpeedupFastGolf": "0.167", "ShootThreeRsscaSlowdownMax": "3.00",
+            "ShootThreeRsscaSlowdownModel": "golf", "ShootThreeFastNotCorrect": "1", "ShootThreeFclFrames": "1",
+            "ShootOneRsscaFrames": "5", "ShootFourRsscaAvgMs": "n/a", "NShootThreeFrames": "2", "ShootSets": "shoot-1, shoot-3",
+            # a registered method without rows gets the same macros, n/a
+            "TotalRsscaTocFrames": "n/a", "SpeedupRsscaTocMin": "n/a", "ShootThreeRsscaTocAvgMs": "n/a"}
     for k, v in want.items():
         assert f"\\newcommand{{\\{k}}}{{{v}}}" in tex, k
     assert "\\havepiecestrue" in tex and "\\havesweepfalse" in tex
+    assert "\\haveShootThreetrue" in tex and "\\haveShootFourfalse" in tex and "\\haveRsscaTocfalse" in tex
     names = re.findall(r"\\newcommand\{\\([A-Za-z]+)\}", tex)
     assert len(names) == len(set(names))
 
@@ -68,8 +75,8 @@ def test_paper_uses_only_defined_macros(res, tmp_path):
     path = tmp_path / "numbers.tex"
     numbers.write(res, str(path), res.dir)
     defined = set(re.findall(r"\\newcommand\{\\([A-Za-z]+)\}", path.read_text()))
-    defined |= {m for m in re.findall(r"\\newif\\if([a-z]+)", path.read_text())}
     paper = open(PAPER).read()
+    defined |= {m for m in re.findall(r"\\newif\\if([A-Za-z]+)", path.read_text() + paper)}
     body = paper[paper.index(r"\begin{document}"):]
     used = set(re.findall(r"\\([A-Z][A-Za-z]+)", body))
     latex = {"IfFileExists"}  # LaTeX's own

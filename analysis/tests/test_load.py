@@ -8,7 +8,47 @@ from analysis.make_all import main
 
 
 def test_reads_fixture(res):
-    assert len(res.shoot) == 12 and res.drop is not None and res.sweep is None
+    assert len(res.shoot) == 17 and res.drop is not None and res.sweep is None
+    assert set(res.shoot["frame_set"]) == {"shoot-1", "shoot-3"}
+
+
+def test_methods_from_methods_csv(res):
+    # registry order and labels from methods.csv, colours by position
+    assert res.methods.names == ["rssca", "rssca-toc", "fast", "fcl-oriented", "fcl"]
+    assert res.methods.label("fast") == "FAST-like"
+    assert res.methods.color("rssca") != res.methods.color("rssca-toc")
+    assert list(dict.fromkeys(res.shoot["method"])) == ["rssca", "fast", "fcl"]
+
+
+def legacy(results_dir):
+    """The fixture as results from before frame sets: no frame_set, no methods.csv, models.csv
+    with shoot-1's rows only and without scenario and frame_set."""
+    import pandas as pd
+    for name in ["shoot.csv", "drop.csv"]:
+        p = os.path.join(results_dir, name)
+        df = pd.read_csv(p, dtype=str, keep_default_na=False)
+        df[df["frame_set"] != "shoot-3"].drop(columns="frame_set").to_csv(p, index=False)
+    p = os.path.join(results_dir, "models.csv")
+    m = pd.read_csv(p, dtype=str, keep_default_na=False)
+    m[m["frame_set"] == "shoot-1"].drop(columns=["scenario", "frame_set"]).to_csv(p, index=False)
+    os.remove(os.path.join(results_dir, "methods.csv"))
+
+
+def test_legacy_results(results_dir):
+    legacy(results_dir)
+    r = Results(results_dir)
+    assert set(r.shoot["frame_set"]) == {"shoot-1"} and set(r.drop["frame_set"]) == {"drop-golf"}
+    assert set(r.models["frame_set"]) == {"shoot-1"} and set(r.models["scenario"]) == {"shoot"}
+    # no methods.csv: the methods in order of appearance, named by themselves
+    assert r.methods.names == ["rssca", "fast", "fcl"] and r.methods.label("fast") == "fast"
+
+
+def test_legacy_frame_set_from_provenance(results_dir):
+    legacy(results_dir)
+    os.makedirs(os.path.join(results_dir, "provenance"))
+    with open(os.path.join(results_dir, "provenance", "shoot.json"), "w") as f:
+        f.write('{"command": "make shoot SHOOT_FRAMES=../shared/bench/frames/shoot-3.json"}')
+    assert set(Results(results_dir).shoot["frame_set"]) == {"shoot-3"}
 
 
 @pytest.mark.parametrize("name", ["shoot.csv", "models.csv", "machine.json"])
