@@ -162,3 +162,11 @@ check-results:
 
 clean:
 	rm -rf $(BUILD_DIR)
+
+# A new run against another (analysis/compare.py): `make compare BASE=DIR [NEW=DIR]` writes
+# NEW/compare.md and NEW/compare.csv; exit status 1 when an answer correct in BASE is not in NEW.
+.PHONY: compare
+NEW ?= $(RESULTS_DIR)
+compare:
+	$(if $(BASE),,$(error compare: BASE=DIR, the results folder to compare against, is required))
+	$(PYTHON) -m analysis.compare $(BASE) $(NEW)

@@ -248,7 +248,7 @@ def table_stability(stability):
 
 
 # ---------------------------------------------------------------- formatting
-INT_COLUMNS = {"frames", "colliding", "contacts", "triangles", "pieces", "thesis_triangles", "thesis_hulls",
+INT_COLUMNS = {"frame", "base_collide", "new_collide", "frames", "colliding", "contacts", "triangles", "pieces", "thesis_triangles", "thesis_hulls",
                "correct", "missed", "false_contact", "early", "late", "gave_up", "not_applicable", "error", "models",
                "not_correct"}
 
