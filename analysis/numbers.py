@@ -124,7 +124,7 @@ def frame_set_macros(M, sets_table, sets, methods):
             M[f"{k}WorstMs"] = num(g("worst_ms"))
             M[f"{k}SlowdownMax"] = num(g("slowdown_max"))
             M[f"{k}SlowdownModel"] = tex_text(thesis.pretty(g("slowdown_model"))) if have and g("slowdown_model") else "n/a"
-            M[f"{k}Note"] = tex_text(g("coverage")) if have else ""
+            M[f"{k}Note"] = (tex_text(g("coverage")) or "every frame") if have else "n/a"
 
 
 def total_macros(M, prefix, summary, methods):
@@ -244,6 +244,7 @@ def compute(res, results_dir_tex):
         M[f"have{cs(me)}"] = bool((res.shoot["method"] == me).any())
     for fs in KNOWN_SETS + [x for x in sets if x not in KNOWN_SETS]:
         M[f"have{cs(fs)}"] = fs in sets
+    M["haveOtherSets"] = len(sets) > 1
     return M
 
 
