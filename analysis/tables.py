@@ -58,11 +58,12 @@ def coverage(summary):
 
 
 def _ordered(df):
-    """Frame sets by name, models in the thesis' order, methods as they appear (registry order)."""
+    """Models in the thesis' order, then frame sets by name, then methods as they appear (registry order)."""
     if df.empty:
         return df
-    keys = {"frame_set": frame_set_order(df["frame_set"]) if "frame_set" in df.columns else [],
-            "model": model_order(df["model"]), "method": method_order(df["method"])}
+    keys = {"model": model_order(df["model"]),
+            "frame_set": frame_set_order(df["frame_set"]) if "frame_set" in df.columns else [],
+            "method": method_order(df["method"])}
     keys = {c: order for c, order in keys.items() if c in df.columns}
     rank = {f"_{c}": df[c].map({v: i for i, v in enumerate(order)}) for c, order in keys.items()}
     return df.assign(**rank).sort_values(list(rank), kind="stable").drop(columns=list(rank)).reset_index(drop=True)
@@ -223,7 +224,7 @@ def table_frame_sets(shoot):
                              avg_ms=c["avg_ms"].mean(), worst_ms=c["worst_ms"].max(),
                              slowdown_max=np.nanmax(slow) if judged else np.nan,
                              slowdown_model=thesis.pretty(c["model"].iloc[int(np.nanargmax(slow))]) if judged else "",
-                             coverage=", ".join(f"{t} ({n} of {len(c)} models)" for t, n in short.items())))
+                             coverage=", ".join(f"{t} on {n} of {len(c)} models" for t, n in short.items())))
     return pd.DataFrame(rows)
 
 
@@ -316,16 +317,17 @@ def to_latex(df, headers):
     align = "ll" + "r" * (len(df.columns) - 2) if len(df.columns) > 2 else "l" * len(df.columns)
     h = [headers.get(c, tex_escape(c)) for c in df.columns]
     lines = [r"\begin{tabular}{%s}" % align, r"\toprule", " & ".join(h) + r" \\", r"\midrule"]
+    # rows grouped by their first column (model, frame set or scenario): named once, a gap between groups
+    group = df.columns[0] if len(df.columns) and df.columns[0] in ("model", "frame_set", "scenario") else None
     prev = None
     for _, r in df.iterrows():
         cells = [tex_escape(v) for v in r]
-        if "model" in df.columns:
-            i = list(df.columns).index("model")
-            if r["model"] == prev:
-                cells[i] = ""
+        if group is not None:
+            if r[group] == prev:
+                cells[0] = ""
             elif prev is not None:
                 lines.append(r"\addlinespace[2pt]")
-            prev = r["model"]
+            prev = r[group]
         lines.append(" & ".join(cells) + r" \\")
     lines += [r"\bottomrule", r"\end{tabular}"]
     return "\n".join(lines) + "\n"

@@ -128,7 +128,7 @@ def test_frame_sets(res):
     assert math.isnan(one["slowdown_max"])                # no slow-down against itself
     assert s[(s["frame_set"] == "shoot-3") & (s["method"] == "fast")].iloc[0]["not_correct"] == 1
     fcl = s[(s["frame_set"] == "shoot-3") & (s["method"] == "fcl")].iloc[0]
-    assert fcl["coverage"] == "first 1 frames (1 of 1 models)"
+    assert fcl["coverage"] == "first 1 frames on 1 of 1 models"
 
 
 def test_stability_matrix(tmp_path):
