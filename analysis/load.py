@@ -151,10 +151,10 @@ def read_machine(path):
     return m
 
 
-def read_optional(path, reader):
-    """None (and a printed note) when the file does not exist; errors when it is malformed."""
+def read_optional(path, reader, absent="not yet measured; what needs it is skipped"):
+    """None (and a printed note saying what follows) when the file does not exist; errors when it is malformed."""
     if not os.path.exists(path):
-        print(f"analysis: note: {path} not present (not yet measured); what needs it is skipped")
+        print(f"analysis: note: {path} not present ({absent})")
         return None
     return reader(path)
 
@@ -221,7 +221,8 @@ class Results:
         models = read_models(p("models.csv"))
         self.machine = read_machine(p("machine.json"))
         drop = read_optional(p("drop.csv"), read_runs)
-        registered = read_optional(p("methods.csv"), read_methods)
+        registered = read_optional(p("methods.csv"), read_methods,
+                                   "results from before it: the methods of the CSVs, named by themselves")
         if registered is not None:
             self.methods = Methods(registered["method"], dict(zip(registered["method"], registered["label"])))
         else:
