@@ -180,28 +180,30 @@ def rssca_stages(shoot, drop, out_dir):
     return save(fig, out_dir, "rssca-stages")
 
 
-def ablation(sweep, out_dir):
-    """RSS-CA's mean time per query under each setting of sweep-frames.csv, per model (None when there is no sweep)."""
+def ablation_methods(sweep):
+    """The methods of sweep-frames.csv with settings beyond the accuracy knobs (threshold, bv): the ablated ones."""
     if sweep is None:
-        print("analysis: note: sweep-frames.csv absent; the ablation and the speed-accuracy curves are not drawn "
-              "(the speed-accuracy figure shows one point per method)")
-        return None
-    r = sweep[(sweep["method"] == thesis.METHOD) & (sweep["frame"] >= 0)]
-    if r.empty:
-        print("analysis: note: sweep-frames.csv has no rssca rows; ablation skipped")
-        return None
+        return []
+    knob = sweep["settings"].str.startswith("threshold=") | sweep["settings"].str.startswith("bv=")
+    return method_order(sweep.loc[~knob, "method"])
+
+
+def ablation(sweep, method, methods, out_dir):
+    """One method's mean time per query under each of its settings in sweep-frames.csv, per
+    model, against its defaults (threshold 1e-3): ablation-METHOD."""
+    r = sweep[(sweep["method"] == method) & (sweep["frame"] >= 0)]
     # One technique off or retuned at a time, against the defaults (threshold 1e-3).
     r = r[~r["settings"].str.startswith("threshold=") | (r["settings"] == "threshold=1e-3")]
     r = r.assign(settings=r["settings"].replace({"threshold=1e-3": "defaults"}))
     g = r.groupby(["model", "settings"])["time_us"].mean().unstack("model") / 1000.0
-    g = g.loc[["defaults"] + sorted(i for i in g.index if i != "defaults")]
+    g = g.loc[[i for i in ["defaults"] if i in g.index] + sorted(i for i in g.index if i != "defaults")]
     fig, ax = plt.subplots(figsize=(8, 4.5))
     g.plot.bar(ax=ax, logy=True)
     ax.set_ylabel("mean time per query (ms)")
-    ax.set_xlabel("RSS-CA with one technique off or retuned (defaults: all on, threshold 1e-3)")
+    ax.set_xlabel(f"{methods.label(method)} with one technique off or retuned (defaults: all on, threshold 1e-3)")
     ax.grid(True, axis="y", alpha=0.3)
     fig.tight_layout()
-    return save(fig, out_dir, "ablation")
+    return save(fig, out_dir, f"ablation-{method}")
 
 
 def scaling(shoot, models, scaling_df, methods, out_dir):
@@ -251,7 +253,8 @@ def scaling(shoot, models, scaling_df, methods, out_dir):
 
 def write_all(res, out_dir, models_dir=None, shoot_frames=None):
     """Per shoot frame set: frames-SET-MODEL and speed-accuracy-SET; frames-drop-MODEL; the
-    thesis' RSS-CA stages, the ablation and the scaling on the thesis' frame set."""
+    thesis' RSS-CA stages and the scaling on the thesis' frame set; ablation-METHOD for each
+    method the sweep ablates."""
     made = []
     ts = tables.thesis_set(res.shoot)
     for fs in tables.shoot_sets(res.shoot):
@@ -267,7 +270,11 @@ def write_all(res, out_dir, models_dir=None, shoot_frames=None):
         print("analysis: note: drop.csv absent; drop figures skipped")
     thesis_runs = tables.of_set(res.shoot, ts)
     made += rssca_stages(thesis_runs, res.drop, out_dir)
-    made += ablation(res.sweep, out_dir) or []
+    if res.sweep is None:
+        print("analysis: note: sweep-frames.csv absent; no ablation and no speed-accuracy curves "
+              "(the speed-accuracy figures show one point per method)")
+    for me in ablation_methods(res.sweep):
+        made += ablation(res.sweep, me, res.methods, out_dir)
     if res.scaling is None:
         print("analysis: note: scaling.csv absent; the scaling figure uses the benchmark's models")
     made += scaling(thesis_runs, tables.memory_of_set(res.models, ts), res.scaling, res.methods, out_dir)

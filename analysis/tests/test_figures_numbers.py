@@ -32,9 +32,28 @@ def test_every_figure_written(res, tmp_path):
               "speed-accuracy-shoot-1", "speed-accuracy-shoot-3", "rssca-stages", "scaling", "query-golf"]:
         for ext in ("png", "pdf"):
             assert f"{n}.{ext}" in names
-    assert "ablation.png" not in names          # no sweep-frames.csv: skipped
+    assert not any(n.startswith("ablation") for n in names)   # no sweep-frames.csv: skipped
     for p in made:
         assert os.path.getsize(p) > 1000, p
+
+
+def test_sweep_figures(results_dir, tmp_path):
+    """A sweep of shoot-1: curves on shoot-1's speed-accuracy chart, an ablation for each
+    method with settings beyond the accuracy knobs (rssca here; fast has thresholds only)."""
+    import pandas as pd
+    from analysis.load import Results
+    shoot = pd.read_csv(os.path.join(results_dir, "shoot.csv"), dtype=str, keep_default_na=False)
+    one = shoot[(shoot["frame_set"] == "shoot-1") & shoot["method"].isin(["rssca", "fast"])].drop(columns="frame_set")
+    parts = [one.assign(settings=s) for s in ["threshold=1e-3", "threshold=1e-2"]]
+    parts.append(one[one["method"] == "rssca"].assign(settings="stage2=off"))
+    sweep = pd.concat(parts)
+    sweep[["settings"] + [c for c in sweep.columns if c != "settings"]].to_csv(
+        os.path.join(results_dir, "sweep-frames.csv"), index=False)
+    res = Results(results_dir)
+    assert set(res.sweep["frame_set"]) == {"shoot-1"}          # no provenance: the sweep ran on shoot-1
+    assert figures.ablation_methods(res.sweep) == ["rssca"]
+    names = {os.path.basename(p) for p in figures.write_all(res, str(tmp_path / "figures"))}
+    assert "ablation-rssca.png" in names and "ablation-fast.png" not in names
 
 
 def test_settled_stage(res):
