@@ -6,7 +6,7 @@ import re
 import numpy as np
 import pandas as pd
 
-# shoot.csv and drop.csv; results from before frame sets lack `frame_set` (see frame_set_default).
+# shoot.csv and drop.csv; results from before frame sets lack `frame_set` (see fill_frame_set).
 SHOOT_COLUMNS = ["scenario", "frame_set", "model", "method", "frame", "collide", "toc", "tri_moving", "tri_fixed", "distance",
                  "iterations", "iterations_sphere", "iterations_upper", "iterations_exact", "bv_tests", "tri_tests",
                  "time_us", "time_us_min", "repeats", "status", "verdict", "toc_error", "reference_distance",

@@ -11,6 +11,16 @@ import time
 from .load import Results, ResultsError
 
 
+def remove_stale(folder, kept):
+    """Delete the files of an output folder this run did not write (names of an older analysis,
+    such as frames-shoot-MODEL before frame sets), so the folder holds one run's outputs only."""
+    stale = sorted(set(os.listdir(folder)) - set(kept)) if os.path.isdir(folder) else []
+    for name in stale:
+        os.remove(os.path.join(folder, name))
+    if stale:
+        print(f"analysis: removed {len(stale)} files of an older analysis from {folder}: {', '.join(stale)}")
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="python3 -m analysis", description=__doc__.split("\n")[0])
     ap.add_argument("--results", default="results", help="results folder (default: results)")
@@ -24,12 +34,15 @@ def main(argv=None):
     try:
         res = Results(args.results)
         from . import numbers, tables
-        made = tables.write_all(res, os.path.join(args.results, "tables"))
-        print(f"analysis: {len(made)} tables in {os.path.join(args.results, 'tables')}: {', '.join(made)}")
+        tables_dir, figures_dir = os.path.join(args.results, "tables"), os.path.join(args.results, "figures")
+        made = tables.write_all(res, tables_dir)
+        print(f"analysis: {len(made)} tables in {tables_dir}: {', '.join(made)}")
+        remove_stale(tables_dir, [f"{name}.{ext}" for name in made for ext in ("md", "tex", "csv")])
         if not args.no_figures:
             from . import figures
-            figs = figures.write_all(res, os.path.join(args.results, "figures"), args.models_dir, args.shoot_frames)
-            print(f"analysis: {len(figs)} figure files in {os.path.join(args.results, 'figures')}")
+            figs = figures.write_all(res, figures_dir, args.models_dir, args.shoot_frames)
+            print(f"analysis: {len(figs)} figure files in {figures_dir}")
+            remove_stale(figures_dir, [os.path.basename(p) for p in figs])
         M = numbers.write(res, args.numbers, args.results)
         print(f"analysis: {len(M.items)} macros in {args.numbers} ({time.time() - t0:.1f} s)")
     except ResultsError as e:

@@ -111,3 +111,13 @@ def test_cli_exit_status(results_dir, tmp_path, capsys):
     assert main(["--results", results_dir, "--numbers", str(tmp_path / "n.tex"), "--no-figures"]) == 2
     err = capsys.readouterr().err
     assert "shoot.csv: missing" in err and results_dir in err
+
+
+def test_cli_removes_stale_outputs(results_dir, tmp_path):
+    # a table of an older analysis (accuracy_shoot before frame sets) does not outlive it
+    os.makedirs(os.path.join(results_dir, "tables"))
+    stale = os.path.join(results_dir, "tables", "accuracy_shoot.md")
+    open(stale, "w").close()
+    assert main(["--results", results_dir, "--numbers", str(tmp_path / "n.tex"), "--no-figures"]) == 0
+    assert not os.path.exists(stale)
+    assert os.path.exists(os.path.join(results_dir, "tables", "accuracy_shoot-1.md"))
