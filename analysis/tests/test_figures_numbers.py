@@ -28,17 +28,36 @@ def test_every_figure_written(res, tmp_path):
     out = tmp_path / "figures"
     made = figures.write_all(res, str(out), str(models), str(tmp_path / "shoot-1.json"))
     names = {os.path.basename(p) for p in made}
-    for n in ["frames-shoot-golf", "frames-shoot-teapot", "frames-drop-golf", "speed-accuracy", "rssca-stages",
-              "scaling", "query-golf"]:
+    for n in ["frames-shoot-1-golf", "frames-shoot-1-teapot", "frames-shoot-3-golf", "frames-drop-golf",
+              "speed-accuracy-shoot-1", "speed-accuracy-shoot-3", "rssca-stages", "scaling", "query-golf"]:
         for ext in ("png", "pdf"):
             assert f"{n}.{ext}" in names
-    assert "ablation.png" not in names          # no sweep-frames.csv: skipped
+    assert not any(n.startswith("ablation") for n in names)   # no sweep-frames.csv: skipped
     for p in made:
         assert os.path.getsize(p) > 1000, p
 
 
+def test_sweep_figures(results_dir, tmp_path):
+    """A sweep of shoot-1: curves on shoot-1's speed-accuracy chart, an ablation for each
+    method with settings beyond the accuracy knobs (rssca here; fast has thresholds only)."""
+    import pandas as pd
+    from analysis.load import Results
+    shoot = pd.read_csv(os.path.join(results_dir, "shoot.csv"), dtype=str, keep_default_na=False)
+    one = shoot[(shoot["frame_set"] == "shoot-1") & shoot["method"].isin(["rssca", "fast"])].drop(columns="frame_set")
+    parts = [one.assign(settings=s) for s in ["threshold=1e-3", "threshold=1e-2"]]
+    parts.append(one[one["method"] == "rssca"].assign(settings="stage2=off"))
+    sweep = pd.concat(parts)
+    sweep[["settings"] + [c for c in sweep.columns if c != "settings"]].to_csv(
+        os.path.join(results_dir, "sweep-frames.csv"), index=False)
+    res = Results(results_dir)
+    assert set(res.sweep["frame_set"]) == {"shoot-1"}          # no provenance: the sweep ran on shoot-1
+    assert figures.ablation_methods(res.sweep) == ["rssca"]
+    names = {os.path.basename(p) for p in figures.write_all(res, str(tmp_path / "figures"))}
+    assert "ablation-rssca.png" in names and "ablation-fast.png" not in names
+
+
 def test_settled_stage(res):
-    s = figures.settled_stage(res.shoot)
+    s = figures.settled_stage(res.shoot[res.shoot["frame_set"] == "shoot-1"])
     # golf: exact, exact, spheres only; teapot: exact, spheres only
     assert list(s["stage"]) == [3, 3, 1, 3, 1]
 
@@ -52,14 +71,21 @@ def test_numbers(res, tmp_path):
     numbers.write(res, str(path), res.dir)
     tex = path.read_text()
     want = {"SpeedupFastGolf": "0.500", "MemRatioFastGolf": "3.00", "SpeedupFclGolf": "100",
-            "ShootAvgMsRsscaGolf": "2.00", "ShootWorstMsFclGolf": "300", "NFastFaster": "1", "NFastModels": "1",
+            "ShootOneAvgMsRsscaGolf": "2.00", "ShootOneWorstMsFclGolf": "300", "NFastFaster": "1", "NFastModels": "1",
             "TotalRsscaCorrect": "5", "TotalRsscaFrames": "5", "TotalFclMissed": "1", "TotalFclContacts": "2",
             "TotalFclMissedPct": "50", "ShootStageOnePct": "40", "ShootStageThreePct": "60",
             "DropSpeedupFastGolf": "4.00", "ThesisSpeedupFastGolf": "2.49", "MachineCores": "4",
-            "MachineMemoryGB": "8.00", "MemMBFastTeapot": "n/a", "ShootAvgMsRsscaTorusknot": "n/a"}
+            "MachineMemoryGB": "8.00", "MemMBFastTeapot": "n/a", "ShootOneAvgMsRsscaTorusknot": "n/a",
+            # per frame set (shoot-3: golf only, see test_tables' hand computations)
+            "ShootThreeAvgMsRsscaGolf": "6.00", "ShootThreeSpeedupFastGolf": "0.167", "ShootThreeRsscaSlowdownMax": "3.00",
+            "ShootThreeRsscaSlowdownModel": "golf", "ShootThreeFastNotCorrect": "1", "ShootThreeFclFrames": "1",
+            "ShootOneRsscaFrames": "5", "ShootFourRsscaAvgMs": "n/a", "NShootThreeFrames": "2", "ShootSets": "shoot-1, shoot-3",
+            # a registered method without rows gets the same macros, n/a
+            "TotalRsscaTocFrames": "n/a", "SpeedupRsscaTocMin": "n/a", "ShootThreeRsscaTocAvgMs": "n/a"}
     for k, v in want.items():
         assert f"\\newcommand{{\\{k}}}{{{v}}}" in tex, k
     assert "\\havepiecestrue" in tex and "\\havesweepfalse" in tex
+    assert "\\haveShootThreetrue" in tex and "\\haveShootFourfalse" in tex and "\\haveRsscaTocfalse" in tex
     names = re.findall(r"\\newcommand\{\\([A-Za-z]+)\}", tex)
     assert len(names) == len(set(names))
 
@@ -68,8 +94,8 @@ def test_paper_uses_only_defined_macros(res, tmp_path):
     path = tmp_path / "numbers.tex"
     numbers.write(res, str(path), res.dir)
     defined = set(re.findall(r"\\newcommand\{\\([A-Za-z]+)\}", path.read_text()))
-    defined |= {m for m in re.findall(r"\\newif\\if([a-z]+)", path.read_text())}
     paper = open(PAPER).read()
+    defined |= {m for m in re.findall(r"\\newif\\if([A-Za-z]+)", path.read_text() + paper)}
     body = paper[paper.index(r"\begin{document}"):]
     used = set(re.findall(r"\\([A-Z][A-Za-z]+)", body))
     latex = {"IfFileExists"}  # LaTeX's own
