@@ -22,7 +22,7 @@ PIECES_COLUMNS = ["model", "pieces", "decomposition_s"]
 #   sweep-frames.csv: shoot.csv's columns plus `settings` (run_sweep.py: the setting's name)
 #   stability.csv: at least `case`, `method`, `verdict` (one row per case and method)
 #   scaling.csv:   at least `model`, `method`, `triangles`, `mean_ms`, and optionally `memory_bytes`
-#                  (as experiments/run_scaling.py writes it)
+#                  (as experiments/runners/run_scaling.py writes it)
 SWEEP_EXTRA = ["settings"]
 STABILITY_COLUMNS = ["case", "method", "verdict"]
 SCALING_COLUMNS = ["model", "method", "triangles", "mean_ms"]

@@ -6,7 +6,8 @@ the per-frame rows behind it. Standard library only.
 
 Settings swept (SWEEPS below, one entry per method: adding a method's sweep is adding its
 rows there; a method without an entry is not swept): RSS-CA's distance threshold from 1e-1 to 1e-6 and each of
-its techniques switched off or retuned at the default threshold (an ablation); the
+its techniques switched off or retuned at the default threshold (an ablation); the same
+for RSS-CA-ToC (each addition over RSS-CA off, the split ratio, the margin, the leaf size); the
 FAST-like's threshold; FCL's only knob for meshes, its bounding volume. FCL's public
 continuousCollide has no setting that changes its answers and takes 0.1 to 1 s a query,
 so it is not swept (its shoot rows show how it fails).
@@ -50,6 +51,19 @@ SWEEPS = {
         ("exact_bound=directional", ["exact_bound=directional"]),
         ("contact_margin=0.5", ["contact_margin=0.5"]),
         ("all_off", ["stage1=off", "stage2=off", "tracking=off", "aging=off", "exact_bound=radius"]),
+    ),
+    "rssca-toc": thresholds() + settings(
+        ("stage1=off", ["stage1=off"]),
+        ("directional=off", ["directional=off"]),
+        ("center_bound=off", ["center_bound=off"]),
+        ("exact_rss=on", ["exact_rss=on"]),
+        ("split_ratio=0.01", ["split_ratio=0.01"]),
+        ("split_ratio=0.1", ["split_ratio=0.1"]),
+        ("split_ratio=0.3", ["split_ratio=0.3"]),
+        ("contact_margin=0.5", ["contact_margin=0.5"]),
+        ("contact_margin=0.99", ["contact_margin=0.99"]),
+        ("leaf_size=4", ["leaf_size=4"]),
+        ("all_off", ["stage1=off", "directional=off", "center_bound=off"]),
     ),
     "fast": thresholds(),
     "fcl-oriented": settings(("bv=obbrss", ["bv=obbrss"]), ("bv=rss", ["bv=rss"])),
