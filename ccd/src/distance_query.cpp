@@ -2,6 +2,7 @@
 // query), started from a front of the BVTT rather than always from the root pair.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "ccd/distance_query.h"
 #include "ccd/triangle_distance.h"
@@ -14,8 +15,8 @@ namespace {
 class Traversal {
  public:
   Traversal(const RssBvh& a, const RssBvh& b, const Pose& a_to_b, int stop_depth, FrontList& front,
-            const FrontAging* aging)
-      : a_(a), b_(b), pose_(a_to_b), stop_depth_(stop_depth), front_(front), aging_(aging),
+            const FrontAging* aging, const FrontKeeping& keeping)
+      : a_(a), b_(b), pose_(a_to_b), stop_depth_(stop_depth), front_(front), aging_(aging), keeping_(keeping),
         now_(aging != nullptr ? aging->time : 0.0) {}
 
   DistanceResult run(const FrontList& start, double cutoff) {
@@ -37,11 +38,24 @@ class Traversal {
     if (aging_ == nullptr) return false;
     const double aged = entry.distance - motion_bound_undirected(aging_->velocity, entry.radius_a) * (now_ - entry.time);
     if (!(aged > result_.distance)) return false;
-    front_.push_back(entry);
-    front_.back().distance = aged;
-    front_.back().time = now_;
+    FrontNode kept = entry;
+    kept.distance = aged;
+    kept.time = now_;
+    keep(kept);
     ++result_.kept_front_nodes;
     return true;
+  }
+
+  // Adds an entry to the front, with its CA step, while the front is within its limit.
+  void keep(const FrontNode& entry) {
+    if (keeping_.step != nullptr) result_.step = std::min(result_.step, front_entry_step(entry, *keeping_.step));
+    if (front_.size() >= keeping_.max_entries) {
+      result_.front_complete = false;
+      return;
+    }
+    if (front_.size() == front_.capacity())  // grow by doubling, never past the limit
+      front_.reserve(std::min(keeping_.max_entries, std::max<std::size_t>(16, 2 * front_.capacity())));
+    front_.push_back(entry);
   }
 
   void visit_start(const FrontNode& entry) {
@@ -69,8 +83,7 @@ class Traversal {
     Vec3 normal = c.point_b - c.point_a;
     const double length = normal.norm();
     normal = length > 0.0 ? Vec3(normal / length) : Vec3::Zero();
-    front_.push_back({a, b, static_cast<std::int16_t>(da), static_cast<std::int16_t>(db), radius_a, c.distance, normal,
-                      now_});
+    keep({a, b, static_cast<std::int16_t>(da), static_cast<std::int16_t>(db), radius_a, c.distance, normal, now_});
   }
 
   bool splittable(const RssNode& n, int depth) const { return !n.is_leaf() && depth < stop_depth_; }
@@ -166,6 +179,7 @@ class Traversal {
   const int stop_depth_;
   FrontList& front_;
   const FrontAging* aging_;
+  const FrontKeeping& keeping_;
   const double now_;
   DistanceResult result_;
 };
@@ -173,8 +187,9 @@ class Traversal {
 }  // namespace
 
 DistanceResult distance_query(const RssBvh& a, const RssBvh& b, const Pose& a_to_b, const FrontList& start,
-                              int stop_depth, FrontList& front, const FrontAging* aging, double cutoff) {
-  return Traversal(a, b, a_to_b, stop_depth, front, aging).run(start, cutoff);
+                              int stop_depth, FrontList& front, const FrontAging* aging, double cutoff,
+                              const FrontKeeping& keeping) {
+  return Traversal(a, b, a_to_b, stop_depth, front, aging, keeping).run(start, cutoff);
 }
 
 FrontList root_front(const RssBvh& moving) {

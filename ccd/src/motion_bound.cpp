@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -46,30 +47,33 @@ double step_about_center(const RelativeVelocity& velocity, const Vec3& normal, c
   return 2.0 * room / (alpha + std::sqrt(alpha * alpha + 4.0 * beta * room));
 }
 
+double front_entry_step(const FrontNode& n, const StepRule& rule) {
+  const double room = n.distance - rule.clearance;
+  if (room <= 0.0) return 0.0;
+  // A positive distance always comes with a slab normal; without one, undirected is safe.
+  const double bound = rule.directional && n.normal.squaredNorm() > 0.0
+                           ? motion_bound_directional(rule.velocity, n.normal, n.radius_a)
+                           : motion_bound_undirected(rule.velocity, n.radius_a);
+  return bound > 0.0 ? room / bound : std::numeric_limits<double>::infinity();
+}
+
 double advancement_directional(const FrontList& front, const RelativeVelocity& velocity, double clearance) {
+  const StepRule rule{true, velocity, clearance};
   double step = std::numeric_limits<double>::infinity();
-  for (const FrontNode& n : front) {
-    const double room = n.distance - clearance;
-    if (room <= 0.0) return 0.0;
-    // A positive distance always comes with a slab normal; without one, undirected is safe.
-    const double bound = n.normal.squaredNorm() > 0.0 ? motion_bound_directional(velocity, n.normal, n.radius_a)
-                                                      : motion_bound_undirected(velocity, n.radius_a);
-    if (bound > 0.0) step = std::min(step, room / bound);
-  }
+  for (const FrontNode& n : front) step = std::min(step, front_entry_step(n, rule));
   return step;
 }
 
 double advancement_effective_radius(const FrontList& front, const RelativeVelocity& velocity, double clearance,
                                     double* effective_radius) {
+  const StepRule rule{false, velocity, clearance};
   double step = std::numeric_limits<double>::infinity();
   double least = std::numeric_limits<double>::infinity();
   for (const FrontNode& n : front) {
-    const double room = n.distance - clearance;
-    if (room <= 0.0) return 0.0;
     least = std::min(least, n.distance);
-    const double bound = motion_bound_undirected(velocity, n.radius_a);
-    if (bound > 0.0) step = std::min(step, room / bound);
+    step = std::min(step, front_entry_step(n, rule));
   }
+  if (step == 0.0) return 0.0;
   if (effective_radius != nullptr) {
     const double w = velocity.angular.norm();
     *effective_radius = (w > 0.0 && std::isfinite(step))

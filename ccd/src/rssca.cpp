@@ -1,4 +1,5 @@
 // RSS-CA: the pipeline of the three stages behind the CcdMethod interface.
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -30,6 +31,7 @@ RssCaOptions rssca_options(const MethodSettings& settings) {
     else if (key == "exact_bound") o.exact_bound = parse_exact_bound(value);
     else if (key == "contact_margin") o.contact_margin = setting_number("rssca", key, value, 0.0, 0.999);
     else if (key == "max_iterations") o.max_iterations = static_cast<int>(setting_number("rssca", key, value, 1.0, 1e9));
+    else if (key == "front_budget") o.front_budget = setting_number("rssca", key, value, 0.0, 1e9);
     else if (key == "leaf_size") o.bvh.max_leaf_triangles = static_cast<int>(setting_number("rssca", key, value, 1.0, 64.0));
     else throw std::invalid_argument("unknown rssca setting '" + key + "'");
   }
@@ -39,13 +41,19 @@ RssCaOptions rssca_options(const MethodSettings& settings) {
 RssCa::RssCa(const Mesh& moving, const Mesh& fixed, const RssCaOptions& options)
     : moving_(std::make_shared<RssBvh>(moving, options.bvh)),
       fixed_(&moving == &fixed ? moving_ : std::make_shared<RssBvh>(fixed, options.bvh)),
-      options_(options) {}
+      options_(options) {
+  // The three fronts share what the budget leaves beside the hierarchy.
+  const double budget = options.front_budget * static_cast<double>(moving.triangle_count()) -
+                        static_cast<double>(moving_->memory_bytes());
+  max_front_entries_ = static_cast<std::size_t>(std::max(16.0, budget / (3.0 * sizeof(FrontNode))));
+}
 
 CcdResult RssCa::query(const CcdQuery& query) {
   if (!(query.threshold > 0.0) || !std::isfinite(query.threshold))
     throw std::invalid_argument("rssca: the distance threshold must be positive and finite");
   CcdResult result;
-  QueryState state{*moving_, *fixed_, options_, query.moving.relative_to(query.fixed), {}, query.threshold, 0.0, result};
+  QueryState state{*moving_,        *fixed_, options_, query.moving.relative_to(query.fixed), {}, query.threshold,
+                   max_front_entries_, 0.0,     result};
   state.velocity = {state.motion.linear_velocity(), state.motion.angular_velocity()};
 
   if (options_.sphere_stage && !stage_sphere(state)) return result;

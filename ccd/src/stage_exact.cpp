@@ -21,8 +21,12 @@ void stage_exact(QueryState& state, const FrontList& upper_front, FrontList& fro
     }
     const FrontList& start = tracking ? front : upper_front;
     const FrontAging aging{state.velocity, state.t};
-    const DistanceResult d = distance_query(state.moving, state.fixed, state.motion.at(state.t), start, kFullDepth,
-                                            scratch, options.front_aging ? &aging : nullptr);
+    const StepRule rule{options.exact_bound == ExactStepBound::directional, state.velocity, clearance};
+    const bool per_entry = options.exact_bound != ExactStepBound::model_radius;
+    const DistanceResult d =
+        distance_query(state.moving, state.fixed, state.motion.at(state.t), start, kFullDepth, scratch,
+                       options.front_aging ? &aging : nullptr, INFINITY,
+                       {per_entry ? &rule : nullptr, state.max_front_entries});
     ++stats.iterations[2];
     stats.bv_tests += d.bv_tests;
     stats.tri_tests += d.tri_tests;
@@ -39,23 +43,16 @@ void stage_exact(QueryState& state, const FrontList& upper_front, FrontList& fro
     }
     if (at_end) return;  // no contact in [0, 1]
 
-    double step = INFINITY;
-    switch (options.exact_bound) {
-      case ExactStepBound::model_radius:  // eq. 3.5
-        if (undirected_bound > 0.0) step = (d.distance - clearance) / undirected_bound;
-        break;
-      case ExactStepBound::effective_radius:
-        step = advancement_effective_radius(scratch, state.velocity, clearance);
-        break;
-      case ExactStepBound::directional:
-        step = advancement_directional(scratch, state.velocity, clearance);
-        break;
-    }
+    // Each entry's own radius (effective, thesis 3.5.2) or slab (directional), or eq. 3.5
+    // with the model's radius.
+    double step = d.step;
+    if (!per_entry && undirected_bound > 0.0) step = (d.distance - clearance) / undirected_bound;
     if (options.front_tracking) {
-      // Thesis 3.5.1: keep tracking while the front changes little between iterations.
+      // Thesis 3.5.1: keep tracking while the front changes little between iterations; a
+      // front too large to keep (FrontKeeping) cannot be tracked.
       const double change = tracking ? 1.0 - static_cast<double>(d.kept_front_nodes) / scratch.size()
                                      : front_change(front, scratch);
-      tracking = change < options.tracking_change;
+      tracking = d.front_complete && change < options.tracking_change;
     }
     front.swap(scratch);
     // The step keeps every pair `clearance` apart up to t + step; the end of the interval

@@ -20,15 +20,18 @@ bool stage_upper(QueryState& state, FrontList& front, FrontList& scratch) {
       return false;
     }
     const FrontAging aging{state.velocity, state.t};
-    const DistanceResult d = distance_query(state.moving, state.fixed, state.motion.at(state.t), front, level, scratch,
-                                            state.options.front_aging ? &aging : nullptr);
+    // Clearance = threshold: no time where the models come within it is stepped over.
+    const StepRule rule{true, state.velocity, state.threshold};
+    const DistanceResult d =
+        distance_query(state.moving, state.fixed, state.motion.at(state.t), front, level, scratch,
+                       state.options.front_aging ? &aging : nullptr, INFINITY, {&rule, state.max_front_entries});
     front.swap(scratch);
+    if (!d.front_complete) front = root_front(state.moving);  // too large to keep: start over
     ++stats.iterations[1];
     stats.bv_tests += d.bv_tests;
     // Below the threshold the volumes no longer separate anything: the exact stage decides.
     if (d.distance <= state.threshold) return true;
-    // Clearance = threshold: no time where the models come within it is stepped over.
-    const double step = advancement_directional(front, state.velocity, state.threshold);
+    const double step = d.step;
     if (state.t + step >= 1.0) return false;
     state.t += step;
     if (level >= last_level) return true;

@@ -15,6 +15,7 @@ struct QueryState {
   LinearMotion motion;         // the moving model in the fixed model's frame
   RelativeVelocity velocity;   // of that motion
   double threshold;
+  std::size_t max_front_entries;  // per front (RssCaOptions::front_budget)
   double t = 0.0;              // how far the query has safely advanced
   CcdResult& result;
 

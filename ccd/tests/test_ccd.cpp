@@ -416,6 +416,9 @@ std::vector<MethodUnderTest> technique_variants() {
   o = {};
   o.bvh.max_leaf_triangles = 1;
   v.push_back(rssca_with("rssca_leaf_size_1", o));
+  o = {};
+  o.front_budget = 0.0;  // every front but the smallest outgrows its share: nothing tracked
+  v.push_back(rssca_with("rssca_no_front_budget", o));
 
   RssCaTocOptions t;
   t.sphere_stage = false;

@@ -22,6 +22,20 @@ struct DistanceResult {
   std::int64_t tri_tests = 0;
   // Nodes of the returned front that were already in the start front unchanged.
   std::int64_t kept_front_nodes = 0;
+  // With FrontKeeping::step: the least CA step over the whole front (kept or not).
+  double step = std::numeric_limits<double>::infinity();
+  // False when the front outgrew FrontKeeping::max_entries: the returned front is then a
+  // part of it, no cover, and must not start another query.
+  bool front_complete = true;
+};
+
+// What the query keeps of the front it stops at. RSS-CA's steps are the least over the
+// front of each entry's own step, so the query can compute them as entries are made, and a
+// front too large to keep is dropped rather than held (issue: fronts of near misses grew to
+// hundreds of thousands of entries).
+struct FrontKeeping {
+  const StepRule* step = nullptr;  // compute DistanceResult::step with this rule
+  std::size_t max_entries = std::numeric_limits<std::size_t>::max();
 };
 
 // Stop depth that means "go down to the triangles".
@@ -48,7 +62,8 @@ struct FrontAging {
 DistanceResult distance_query(const RssBvh& a, const RssBvh& b, const Pose& a_to_b,
                               const FrontList& start, int stop_depth, FrontList& front,
                               const FrontAging* aging = nullptr,
-                              double cutoff = std::numeric_limits<double>::infinity());
+                              double cutoff = std::numeric_limits<double>::infinity(),
+                              const FrontKeeping& keeping = {});
 
 // The front of a fresh query: the root pair.
 FrontList root_front(const RssBvh& moving);

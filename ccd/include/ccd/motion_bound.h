@@ -41,6 +41,19 @@ double step_directional(const RelativeVelocity& velocity, const Vec3& normal, do
 double step_about_center(const RelativeVelocity& velocity, const Vec3& normal, const Vec3& center_offset,
                          double radius, double room);
 
+// How a front entry bounds its CA step: eq. 3.4 with its slab normal (stage 2, and stage 3
+// with the directional bound) or eq. 3.5 with its own radius (the maximum effective
+// radius, thesis 3.5.2); each keeps `clearance`.
+struct StepRule {
+  bool directional;
+  RelativeVelocity velocity;
+  double clearance;
+};
+
+// One entry's step by `rule`: 0 when it is within the clearance already, infinity when it
+// cannot close in.
+double front_entry_step(const FrontNode& entry, const StepRule& rule);
+
 // Largest time step after which every front entry is still at least `clearance` apart,
 // each entry bounded by eq. 3.4 with its own slab normal and radius (stage 2, and stage 3
 // with the directional bound). Infinity when no entry can close in.

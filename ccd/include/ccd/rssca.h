@@ -33,11 +33,15 @@ struct RssCaOptions {
   // (1 + contact_margin) / 2 * threshold is never stepped over (ccd/README.md).
   double contact_margin = 0.9;
   int max_iterations = 1000000;      // per query; beyond it the query reports iteration_limit
+  // Bytes a triangle the method may hold, hierarchy and kept fronts together: a front that
+  // would need more is not kept (the next query starts afresh instead of tracking it).
+  double front_budget = 120.0;
   BvhOptions bvh;
 };
 
 // Reads "key=value" settings (stage1, stage2, upper_start, upper_stop, tracking,
-// tracking_change, aging, exact_bound (radius, effective, directional), contact_margin, max_iterations, leaf_size); throws
+// tracking_change, aging, exact_bound (radius, effective, directional), contact_margin,
+// max_iterations, front_budget, leaf_size); throws
 // std::invalid_argument naming an unknown key or a bad value.
 RssCaOptions rssca_options(const MethodSettings& settings);
 
@@ -58,6 +62,7 @@ class RssCa final : public CcdMethod {
   RssCaOptions options_;
   // Scratch fronts kept between queries so a query allocates nothing once warm.
   FrontList upper_front_, exact_front_, scratch_front_;
+  std::size_t max_front_entries_ = 0;  // per front, from options_.front_budget
 };
 
 }  // namespace ccd
