@@ -4,10 +4,12 @@ find_package(Qhull REQUIRED CONFIG)
 
 add_library(baselines_fast
   src/manifold_check.cpp
+  src/virtual_faces.cpp
   src/convex_decomposition.cpp
   src/convex_hull.cpp
   src/hull_tree.cpp
   src/preprocess.cpp
+  src/support.cpp
   src/gjk_distance.cpp
   src/fast_ca.cpp
 )

@@ -3,6 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <memory>
+#include <set>
+#include <stdexcept>
+
+#include "fast/virtual_faces.h"
 
 namespace fast {
 namespace {
@@ -15,7 +20,7 @@ struct Plane {
   double height(const Vec3& x) const { return normal.dot(x) - offset; }
   bool admits(const Vec3& x, const DecompositionOptions& o) const {
     const double h = height(x);
-    return h <= o.tolerance && h >= -o.max_depth;
+    return h <= o.tolerance && (o.bound != PatchBound::depth || h >= -o.max_depth);
   }
 };
 
@@ -37,16 +42,53 @@ Plane face_plane(const WeldedMesh& mesh, std::int32_t f, double orientation) {
 
 double mesh_orientation(const WeldedMesh& mesh) { return signed_volume(mesh) < 0.0 ? -1.0 : 1.0; }
 
+// The virtual-face test of one patch as it grows: hull faces found not to cross are kept,
+// since the set of triangles they are tested against only shrinks as the patch grows.
+class VirtualFaceTest {
+ public:
+  VirtualFaceTest(const WeldedMesh& mesh, double tolerance) : mesh_(mesh), crossing_(mesh, tolerance) {}
+
+  void start_patch() { clear_.clear(); }
+
+  // Whether the hull of `vertices` (the patch's and the candidate's) has no face crossing
+  // the surface outside the patch and the candidate.
+  bool admits(const std::vector<std::int32_t>& vertices, const std::vector<std::int32_t>& patch_of_triangle,
+              std::int32_t patch, std::int32_t candidate) {
+    for (VertexTriple face : hull_faces(mesh_, vertices)) {
+      std::sort(face.begin(), face.end());
+      if (clear_.count(face)) continue;
+      if (crossing_.crosses(face, patch_of_triangle, patch, candidate)) return false;
+      clear_.insert(face);
+    }
+    return true;
+  }
+
+ private:
+  const WeldedMesh& mesh_;
+  SurfaceCrossing crossing_;
+  std::set<VertexTriple> clear_;
+};
+
 }  // namespace
 
-DecompositionOptions default_decomposition_options(const WeldedMesh& mesh) {
+PatchBound patch_bound_from_name(const std::string& name) {
+  if (name == "virtual_faces") return PatchBound::virtual_faces;
+  if (name == "depth") return PatchBound::depth;
+  throw std::invalid_argument("unknown decomposition '" + name + "' (virtual_faces or depth)");
+}
+
+const char* patch_bound_name(PatchBound bound) {
+  return bound == PatchBound::virtual_faces ? "virtual_faces" : "depth";
+}
+
+DecompositionOptions default_decomposition_options(const WeldedMesh& mesh, PatchBound bound) {
   Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
   for (const Vec3& v : mesh.vertices) {
     lo = lo.cwiseMin(v);
     hi = hi.cwiseMax(v);
   }
   const double diagonal = mesh.vertices.empty() ? 0.0 : (hi - lo).norm();
-  return {1e-7 * diagonal, 2e-3 * diagonal};
+  return {1e-7 * diagonal, bound, bound == PatchBound::depth ? 2e-3 * diagonal : INFINITY};
 }
 
 bool patch_is_convex(const WeldedMesh& mesh, const std::int32_t* faces, std::size_t count,
@@ -71,16 +113,19 @@ ConvexDecomposition decompose_convex(const WeldedMesh& mesh, const Decomposition
   ConvexDecomposition d;
   d.patch_of_triangle.assign(n, -1);
   d.patch_triangles.reserve(n);
-  // tried[f] == patch id: f was rejected by this patch; its constraints only grow, so a
-  // rejected face stays rejected.
+  // tried[f] == patch id: f was rejected by this patch and is not tried again (greedy
+  // growth, each face offered once to each patch; the convexity constraints only grow).
   std::vector<std::int32_t> tried(n, -1);
-  std::vector<std::int32_t> patch_vertices;
+  std::vector<std::int32_t> patch_vertices, grown_vertices;
   std::deque<std::int32_t> queue;
+  std::unique_ptr<VirtualFaceTest> virtual_faces;
+  if (options.bound == PatchBound::virtual_faces) virtual_faces = std::make_unique<VirtualFaceTest>(mesh, options.tolerance);
   for (std::size_t seed = 0; seed < n; ++seed) {
     if (d.patch_of_triangle[seed] >= 0) continue;
     const std::int32_t patch = static_cast<std::int32_t>(d.patch_count());
     const std::size_t first = d.patch_triangles.size();
     patch_vertices.assign(mesh.triangles[seed].begin(), mesh.triangles[seed].end());
+    if (virtual_faces) virtual_faces->start_patch();
     auto add = [&](std::int32_t f) {
       d.patch_of_triangle[f] = patch;
       d.patch_triangles.push_back(f);
@@ -104,13 +149,17 @@ ConvexDecomposition decompose_convex(const WeldedMesh& mesh, const Decomposition
       for (std::size_t k = first; convex && k < d.patch_triangles.size(); ++k)
         for (std::int32_t v : mesh.triangles[f])
           if (!planes[d.patch_triangles[k]].admits(mesh.vertices[v], options)) convex = false;
+      grown_vertices = patch_vertices;
+      for (std::int32_t v : mesh.triangles[f])
+        if (std::find(grown_vertices.begin(), grown_vertices.end(), v) == grown_vertices.end())
+          grown_vertices.push_back(v);
+      // Only a convex patch has a hull to test (the cheap test first).
+      if (convex && virtual_faces) convex = virtual_faces->admits(grown_vertices, d.patch_of_triangle, patch, f);
       if (!convex) {
         tried[f] = patch;
         continue;
       }
-      for (std::int32_t v : mesh.triangles[f])
-        if (std::find(patch_vertices.begin(), patch_vertices.end(), v) == patch_vertices.end())
-          patch_vertices.push_back(v);
+      patch_vertices.swap(grown_vertices);
       add(f);
     }
     d.patch_start.push_back(static_cast<std::int32_t>(d.patch_triangles.size()));

@@ -29,14 +29,15 @@ FastCaOptions fast_options(const ccd::MethodSettings& settings) {
     else if (key == "max_iterations") o.max_iterations = static_cast<int>(ccd::setting_number("fast", key, value, 1.0, 1e9));
     else if (key == "tracking") o.front_tracking = ccd::setting_switch("fast", key, value);
     else if (key == "cache") o.cache_dir = value;
+    else if (key == "decomposition") o.decomposition = patch_bound_from_name(value);
     else throw std::invalid_argument("unknown fast setting '" + key + "'");
   }
   return o;
 }
 
 FastCa::FastCa(const ccd::Mesh& moving, const ccd::Mesh& fixed, const FastCaOptions& options)
-    : moving_(preprocess(moving, options.cache_dir)),
-      fixed_(&moving == &fixed ? moving_ : preprocess(fixed, options.cache_dir)),
+    : moving_(preprocess(moving, options.cache_dir, options.decomposition)),
+      fixed_(&moving == &fixed ? moving_ : preprocess(fixed, options.cache_dir, options.decomposition)),
       options_(options) {}
 
 FastCa::Evaluated FastCa::evaluate(const FrontPair& pair, const ccd::Pose& a_to_b, const Vec3& guess,
@@ -44,8 +45,8 @@ FastCa::Evaluated FastCa::evaluate(const FrontPair& pair, const ccd::Pose& a_to_
   const HullNode& na = moving_.tree->node(pair.a);
   const HullNode& nb = fixed_.tree->node(pair.b);
   Evaluated e{pair, 0.0, Vec3::Zero(), 0.0};
-  const GjkResult g = gjk_distance({moving_.tree->hull_vertices(na), na.vertex_count}, a_to_b.rotation,
-                                   a_to_b.translation, {fixed_.tree->hull_vertices(nb), nb.vertex_count},
+  const GjkResult g = gjk_distance(moving_.tree->convex_vertices(na), a_to_b.rotation, a_to_b.translation,
+                                   fixed_.tree->convex_vertices(nb),
                                    e.pair.simplex, guess, 0.01 * threshold_);
   ++stats.bv_tests;
   e.lower_bound = g.lower_bound;

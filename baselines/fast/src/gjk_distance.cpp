@@ -141,19 +141,6 @@ Vec3 closest_to_origin(Simplex& s) {
   }
 }
 
-std::int32_t support(const ConvexVertices& set, const Vec3& direction) {
-  std::int32_t best = 0;
-  double best_dot = set.points[0].dot(direction);
-  for (std::int32_t i = 1; i < set.count; ++i) {
-    const double d = set.points[i].dot(direction);
-    if (d > best_dot) {
-      best_dot = d;
-      best = i;
-    }
-  }
-  return best;
-}
-
 }  // namespace
 
 GjkResult gjk_distance(const ConvexVertices& a, const ccd::Mat3& rotation, const ccd::Vec3& translation,
@@ -162,10 +149,12 @@ GjkResult gjk_distance(const ConvexVertices& a, const ccd::Mat3& rotation, const
   auto point = [&](std::int32_t ia, std::int32_t ib) {
     return Vec3(rotation * a.points[ia] + translation - b.points[ib]);
   };
+  // Hill climbing starts from the last support vertices.
+  std::int32_t start_a = warm.size > 0 ? warm.a[0] : 0, start_b = warm.size > 0 ? warm.b[0] : 0;
   // The support point of A - B in direction -v: A's farthest along -v, B's along v.
   auto add_support = [&](Simplex& s, const Vec3& v) {
-    s.a[s.size] = support(a, to_a * (-v));
-    s.b[s.size] = support(b, v);
+    s.a[s.size] = start_a = support(a, to_a * (-v), start_a);
+    s.b[s.size] = start_b = support(b, v, start_b);
     s.w[s.size] = point(s.a[s.size], s.b[s.size]);
     ++s.size;
   };

@@ -15,6 +15,7 @@ using ccd::Vec3;
 
 struct BuildNode {
   std::vector<std::int32_t> hull;  // mesh vertex indices
+  std::vector<std::vector<std::int32_t>> neighbours;  // per hull vertex, indices into hull; empty when flat
   std::int32_t child[2] = {-1, -1};
   std::int32_t patch = -1;
   Vec3 lo, hi;
@@ -28,7 +29,26 @@ BuildNode hull_node(const WeldedMesh& mesh, std::vector<std::int32_t> ids) {
   std::vector<Vec3> points(ids.size());
   for (std::size_t i = 0; i < ids.size(); ++i) points[i] = mesh.vertices[ids[i]];
   BuildNode n;
-  for (std::int32_t k : convex_hull(points).vertices) n.hull.push_back(ids[k]);
+  const ConvexHull hull = convex_hull(points);
+  for (std::int32_t k : hull.vertices) n.hull.push_back(ids[k]);
+  if (hull.full_dimensional) {
+    // The edges of the triangulated boundary, as indices into the (sorted) vertex list.
+    auto local = [&](std::int32_t k) {
+      return static_cast<std::int32_t>(std::lower_bound(hull.vertices.begin(), hull.vertices.end(), k) -
+                                       hull.vertices.begin());
+    };
+    n.neighbours.resize(n.hull.size());
+    for (const auto& f : hull.facets)
+      for (int e = 0; e < 3; ++e) {
+        const std::int32_t a = local(f[e]), b = local(f[(e + 1) % 3]);
+        n.neighbours[a].push_back(b);
+        n.neighbours[b].push_back(a);
+      }
+    for (auto& list : n.neighbours) {
+      std::sort(list.begin(), list.end());
+      list.erase(std::unique(list.begin(), list.end()), list.end());
+    }
+  }
   n.lo = n.hi = points.front();
   for (const Vec3& p : points) {
     n.lo = n.lo.cwiseMin(p);
@@ -140,7 +160,8 @@ void read_vector(std::istream& in, std::vector<T>& v) {
 
 }  // namespace
 
-HullTree::HullTree(const WeldedMesh& mesh, const ConvexDecomposition& decomposition) : vertices_(mesh.vertices) {
+HullTree::HullTree(const WeldedMesh& mesh, const ConvexDecomposition& decomposition)
+    : adjacency_start_{0}, vertices_(mesh.vertices) {
   const std::vector<BuildNode> built = build_nodes(mesh, decomposition);
   // Breadth-first from the root so that siblings sit side by side.
   std::vector<std::int32_t> order{static_cast<std::int32_t>(built.size() - 1)};
@@ -152,9 +173,12 @@ HullTree::HullTree(const WeldedMesh& mesh, const ConvexDecomposition& decomposit
     n.first_vertex = static_cast<std::int32_t>(hull_vertices_.size());
     n.vertex_count = static_cast<std::int32_t>(b.hull.size());
     n.radius_bound = 0.0;
-    for (std::int32_t v : b.hull) {
-      hull_vertices_.push_back(mesh.vertices[v]);
-      n.radius_bound = std::max(n.radius_bound, mesh.vertices[v].norm());
+    const bool climbs = n.vertex_count >= kHillClimbingMinVertices && !b.neighbours.empty();
+    for (std::size_t i = 0; i < b.hull.size(); ++i) {
+      hull_vertices_.push_back(mesh.vertices[b.hull[i]]);
+      n.radius_bound = std::max(n.radius_bound, mesh.vertices[b.hull[i]].norm());
+      if (climbs) adjacency_.insert(adjacency_.end(), b.neighbours[i].begin(), b.neighbours[i].end());
+      adjacency_start_.push_back(static_cast<std::int32_t>(adjacency_.size()));
     }
     n.size = static_cast<float>((b.hi - b.lo).norm());
     n.first_child = -1;
@@ -178,12 +202,15 @@ HullTree::HullTree(const WeldedMesh& mesh, const ConvexDecomposition& decomposit
   }
   // The same bytes as a tree read from the cache.
   hull_vertices_.shrink_to_fit();
+  adjacency_start_.shrink_to_fit();
+  adjacency_.shrink_to_fit();
   slot_triangles_.shrink_to_fit();
   slot_ids_.shrink_to_fit();
 }
 
 std::size_t HullTree::memory_bytes() const {
   return nodes_.capacity() * sizeof(HullNode) + hull_vertices_.capacity() * sizeof(Vec3) +
+         (adjacency_start_.capacity() + adjacency_.capacity()) * sizeof(std::int32_t) +
          vertices_.capacity() * sizeof(Vec3) + slot_triangles_.capacity() * sizeof(slot_triangles_[0]) +
          slot_ids_.capacity() * sizeof(std::int32_t);
 }
@@ -191,6 +218,8 @@ std::size_t HullTree::memory_bytes() const {
 void HullTree::save(std::ostream& out) const {
   write_vector(out, nodes_);
   write_vector(out, hull_vertices_);
+  write_vector(out, adjacency_start_);
+  write_vector(out, adjacency_);
   write_vector(out, vertices_);
   write_vector(out, slot_triangles_);
   write_vector(out, slot_ids_);
@@ -202,12 +231,17 @@ HullTree HullTree::load(std::istream& in) {
   HullTree t;
   read_vector(in, t.nodes_);
   read_vector(in, t.hull_vertices_);
+  read_vector(in, t.adjacency_start_);
+  read_vector(in, t.adjacency_);
   read_vector(in, t.vertices_);
   read_vector(in, t.slot_triangles_);
   read_vector(in, t.slot_ids_);
   std::int32_t depth = 0;
   in.read(reinterpret_cast<char*>(&depth), sizeof depth);
   if (!in || t.nodes_.empty()) throw std::runtime_error("hull tree: truncated");
+  if (t.adjacency_start_.size() != t.hull_vertices_.size() + 1 || t.adjacency_start_.front() != 0 ||
+      static_cast<std::size_t>(t.adjacency_start_.back()) != t.adjacency_.size())
+    throw std::runtime_error("hull tree: inconsistent adjacency");
   for (const HullNode& n : t.nodes_) {
     const bool ok = n.first_vertex >= 0 && n.vertex_count > 0 &&
                     static_cast<std::size_t>(n.first_vertex) + n.vertex_count <= t.hull_vertices_.size() &&
@@ -215,6 +249,11 @@ HullTree HullTree::load(std::istream& in) {
                                        static_cast<std::size_t>(n.first_slot) + n.slot_count <= t.slot_ids_.size()
                                  : static_cast<std::size_t>(n.first_child) + 1 < t.nodes_.size());
     if (!ok) throw std::runtime_error("hull tree: inconsistent node");
+    for (std::int32_t i = n.first_vertex; i < n.first_vertex + n.vertex_count; ++i) {
+      if (t.adjacency_start_[i] > t.adjacency_start_[i + 1]) throw std::runtime_error("hull tree: inconsistent adjacency");
+      for (std::int32_t k = t.adjacency_start_[i]; k < t.adjacency_start_[i + 1]; ++k)
+        if (t.adjacency_[k] < 0 || t.adjacency_[k] >= n.vertex_count) throw std::runtime_error("hull tree: bad adjacency");
+    }
   }
   for (const auto& tri : t.slot_triangles_)
     for (std::int32_t v : tri)

@@ -11,7 +11,7 @@
 namespace fast {
 namespace {
 
-constexpr char kMagic[8] = {'F', 'A', 'S', 'T', 'H', 'T', '0', '2'};
+constexpr char kMagic[8] = {'F', 'A', 'S', 'T', 'H', 'T', '0', '3'};
 
 // FNV-1a over the mesh's coordinates and indices and the decomposition's options: the
 // cache key.
@@ -25,6 +25,8 @@ std::uint64_t content_hash(const ccd::Mesh& mesh, const DecompositionOptions& op
   for (const auto& t : mesh.triangles) mix(t.data(), sizeof t);
   mix(&options.tolerance, sizeof options.tolerance);
   mix(&options.max_depth, sizeof options.max_depth);
+  const std::int32_t bound = static_cast<std::int32_t>(options.bound);
+  mix(&bound, sizeof bound);
   return h;
 }
 
@@ -81,13 +83,14 @@ std::string default_cache_dir() {
   return dir != nullptr && *dir != '\0' ? dir : "results/cache/fast";
 }
 
-Preprocessed preprocess(const ccd::Mesh& mesh, const std::string& cache_dir, bool rebuild) {
+Preprocessed preprocess(const ccd::Mesh& mesh, const std::string& cache_dir, PatchBound bound, bool rebuild) {
   const auto start = std::chrono::steady_clock::now();
   const WeldedMesh welded = weld(mesh);
   require_closed_manifold(mesh, check_manifold(welded));
 
-  const DecompositionOptions options = default_decomposition_options(welded);
+  const DecompositionOptions options = default_decomposition_options(welded, bound);
   Preprocessed p;
+  p.stats.decomposition = bound;
   const std::uint64_t hash = content_hash(mesh, options);
   if (!cache_dir.empty()) {
     char name[32];

@@ -4,6 +4,8 @@ include(GoogleTest)
 add_executable(fast_tests
   manifold_test.cpp
   decomposition_test.cpp
+  virtual_faces_test.cpp
+  support_test.cpp
   gjk_test.cpp
   fast_ca_test.cpp
 )

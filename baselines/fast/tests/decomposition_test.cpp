@@ -57,7 +57,7 @@ TEST(ConvexDecomposition, ConvexSurfaceIsOnePatchAndNonConvexOneIsNot) {
   unbounded.max_depth = INFINITY;
   EXPECT_EQ(fast::decompose_convex(ball, unbounded).patch_count(), 1u);
   // The depth bound splits the ball into caps no deeper than it.
-  const fast::DecompositionOptions shallow{unbounded.tolerance, 0.2};
+  const fast::DecompositionOptions shallow{unbounded.tolerance, fast::PatchBound::depth, 0.2};
   const fast::ConvexDecomposition caps = fast::decompose_convex(ball, shallow);
   EXPECT_GT(caps.patch_count(), 2u);
   for (std::size_t p = 0; p < caps.patch_count(); ++p)

@@ -41,9 +41,11 @@ ccd::CcdQuery random_query(std::mt19937& rng, double reach, double threshold) {
   return q;
 }
 
-Counts check_against_reference(const ccd::Mesh& moving, const ccd::Mesh& fixed, int queries, unsigned seed) {
+Counts check_against_reference(const ccd::Mesh& moving, const ccd::Mesh& fixed, int queries, unsigned seed,
+                              fast::PatchBound decomposition) {
   fast::FastCaOptions options;
   options.cache_dir.clear();
+  options.decomposition = decomposition;
   fast::FastCa method(moving, fixed, options);
   const ccd_test::CulledDistance distance(moving, fixed);
   std::mt19937 rng(seed);
@@ -74,18 +76,44 @@ Counts check_against_reference(const ccd::Mesh& moving, const ccd::Mesh& fixed, 
   return counts;
 }
 
-TEST(FastCa, TorusAgainstTorusMatchesTheReference) {
+// Both decompositions: the hulls hold their patches either way.
+class FastCaDecomposition : public ::testing::TestWithParam<fast::PatchBound> {};
+
+TEST_P(FastCaDecomposition, TorusAgainstTorusMatchesTheReference) {
   const ccd::Mesh ring = ccd_test::torus_mesh(1.0, 0.3, 16, 8);
-  const Counts c = check_against_reference(ring, ring, 60, 11);
+  const Counts c = check_against_reference(ring, ring, 60, 11, GetParam());
   EXPECT_GT(c.contacts, 10);
   EXPECT_GT(c.misses, 5);
 }
 
-TEST(FastCa, BumpySphereAgainstTorusMatchesTheReference) {
+TEST_P(FastCaDecomposition, BumpySphereAgainstTorusMatchesTheReference) {
   const Counts c = check_against_reference(ccd_test::sphere_mesh(0.8, 8, 14, 0.15), ccd_test::torus_mesh(1.0, 0.3, 16, 8),
-                                           60, 12);
+                                           60, 12, GetParam());
   EXPECT_GT(c.contacts, 10);
   EXPECT_GT(c.misses, 5);
+}
+
+INSTANTIATE_TEST_SUITE_P(Bounds, FastCaDecomposition,
+                         ::testing::Values(fast::PatchBound::virtual_faces, fast::PatchBound::depth),
+                         [](const auto& info) { return std::string(fast::patch_bound_name(info.param)); });
+
+TEST(FastCa, DecompositionSettingIsReadAndKeysTheCache) {
+  EXPECT_EQ(fast::fast_options({{"decomposition", "depth"}}).decomposition, fast::PatchBound::depth);
+  EXPECT_EQ(fast::fast_options({{"decomposition", "virtual_faces"}}).decomposition, fast::PatchBound::virtual_faces);
+  EXPECT_THROW(fast::fast_options({{"decomposition", "convex"}}), std::invalid_argument);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "fast_ca_test_bound_cache";
+  std::filesystem::remove_all(dir);
+  const ccd::Mesh ring = ccd_test::torus_mesh(1.0, 0.3, 16, 8);
+  fast::FastCaOptions options;
+  options.cache_dir = dir.string();
+  options.decomposition = fast::PatchBound::depth;
+  const fast::FastCa depth(ring, ring, options);
+  options.decomposition = fast::PatchBound::virtual_faces;
+  const fast::FastCa faces(ring, ring, options);
+  EXPECT_FALSE(faces.moving_stats().from_cache);
+  EXPECT_NE(faces.moving_stats().cache_file, depth.moving_stats().cache_file);
+  EXPECT_EQ(faces.moving_stats().decomposition, fast::PatchBound::virtual_faces);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(FastCa, CachedTreeGivesTheSameAnswers) {

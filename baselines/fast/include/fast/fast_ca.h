@@ -22,9 +22,11 @@ struct FastCaOptions {
   int max_iterations = 1000000;  // per query; beyond it the query reports iteration_limit
   bool front_tracking = true;    // restart each iteration from the last front, else the roots
   std::string cache_dir = default_cache_dir();  // empty: no cache
+  PatchBound decomposition = DecompositionOptions{}.bound;  // what bounds a convex patch
 };
 
-// Reads "key=value" settings (contact_margin, max_iterations, tracking, cache); throws
+// Reads "key=value" settings (contact_margin, max_iterations, tracking, cache,
+// decomposition=virtual_faces|depth); throws
 // std::invalid_argument naming an unknown key or a bad value.
 FastCaOptions fast_options(const ccd::MethodSettings& settings);
 

@@ -6,14 +6,9 @@
 #include <cstdint>
 
 #include "ccd/types.h"
+#include "fast/support.h"
 
 namespace fast {
-
-// The convex hull of count points.
-struct ConvexVertices {
-  const ccd::Vec3* points;
-  std::int32_t count;
-};
 
 // Support point index pairs of the last simplex (at most three: a fourth means overlap).
 struct GjkSimplex {
@@ -32,7 +27,8 @@ struct GjkResult {
 
 // A is placed by x -> rotation x + translation, B as given. `simplex` is the warm start on
 // entry (size 0: none, then `guess` is a first direction from A to B) and the last simplex
-// on return. Iterates until the gap between the upper and lower bounds is at most
+// on return; the support function starts hill climbing from the warm start's vertices
+// (FAST's coherence between iterations). Iterates until the gap between the upper and lower bounds is at most
 // `tolerance` + 1e-3 of the distance.
 GjkResult gjk_distance(const ConvexVertices& a, const ccd::Mat3& rotation, const ccd::Vec3& translation,
                        const ConvexVertices& b, GjkSimplex& simplex, const ccd::Vec3& guess, double tolerance);

@@ -9,8 +9,13 @@
 #include <vector>
 
 #include "fast/convex_decomposition.h"
+#include "fast/support.h"
 
 namespace fast {
+
+// Hulls with at least this many vertices keep their vertex adjacency, and GJK's support
+// function climbs it; smaller ones are scanned, which costs less than following links.
+constexpr std::int32_t kHillClimbingMinVertices = 32;
 
 struct HullNode {
   std::int32_t first_vertex;  // the hull's vertices: hull_vertex(first_vertex ..)
@@ -33,6 +38,12 @@ class HullTree {
   std::size_t node_count() const { return nodes_.size(); }
   std::size_t leaf_count() const { return (nodes_.size() + 1) / 2; }
   const ccd::Vec3* hull_vertices(const HullNode& n) const { return hull_vertices_.data() + n.first_vertex; }
+  // The node's hull for GJK, with its adjacency when it has one.
+  ConvexVertices convex_vertices(const HullNode& n) const {
+    const bool climbs = adjacency_start_[n.first_vertex + n.vertex_count] > adjacency_start_[n.first_vertex];
+    return {hull_vertices(n), n.vertex_count, climbs ? adjacency_start_.data() + n.first_vertex : nullptr,
+            climbs ? adjacency_.data() : nullptr};
+  }
   std::size_t hull_vertex_count() const { return hull_vertices_.size(); }
   // Triangle slot -> its vertices (model coordinates) and its index in the mesh's list.
   const std::array<std::int32_t, 3>& slot_triangle(std::int32_t slot) const { return slot_triangles_[slot]; }
@@ -40,7 +51,7 @@ class HullTree {
   const ccd::Vec3& vertex(std::int32_t i) const { return vertices_[static_cast<std::size_t>(i)]; }
   int depth() const { return depth_; }
 
-  // Bytes of nodes, hull vertices, mesh vertices and triangle slots.
+  // Bytes of nodes, hull vertices and their adjacency, mesh vertices and triangle slots.
   std::size_t memory_bytes() const;
 
   void save(std::ostream& out) const;
@@ -50,6 +61,10 @@ class HullTree {
  private:
   std::vector<HullNode> nodes_;  // root first; siblings adjacent
   std::vector<ccd::Vec3> hull_vertices_;
+  // Hull vertex i's neighbours: adjacency_[adjacency_start_[i] .. adjacency_start_[i + 1]),
+  // indices within its node; empty ranges for nodes that do not climb.
+  std::vector<std::int32_t> adjacency_start_;
+  std::vector<std::int32_t> adjacency_;
   std::vector<ccd::Vec3> vertices_;
   std::vector<std::array<std::int32_t, 3>> slot_triangles_;
   std::vector<std::int32_t> slot_ids_;
