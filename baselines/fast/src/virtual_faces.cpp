@@ -11,8 +11,7 @@ namespace {
 
 using ccd::Vec3;
 
-// Relative slack of the wedge tests: a direction on a wedge's boundary counts as inside,
-// so touching counts as crossing.
+// Relative slack of the wedge tests: a direction within it of a wedge's boundary is on it.
 constexpr double kWedgeSlack = 1e-9;
 
 ccd::Triangle triangle_of(const WeldedMesh& mesh, const VertexTriple& t) {
@@ -62,11 +61,11 @@ std::vector<VertexTriple> flat_hull_fan(const WeldedMesh& mesh, const std::vecto
   return fan;
 }
 
-// Whether direction r lies in the wedge spanned by e1, e2 (normal n = e1 x e2), its
-// boundary included.
-bool in_wedge(const Vec3& r, const Vec3& e1, const Vec3& e2, const Vec3& n) {
-  const double slack = kWedgeSlack * r.norm() * n.norm();
-  return e1.cross(r).dot(n) >= -slack * e1.norm() && r.cross(e2).dot(n) >= -slack * e2.norm();
+// Whether direction r lies in the wedge spanned by e1, e2 (normal n = e1 x e2): with
+// `strict`, in its interior; else boundary included.
+bool in_wedge(const Vec3& r, const Vec3& e1, const Vec3& e2, const Vec3& n, bool strict) {
+  const double slack = (strict ? -kWedgeSlack : kWedgeSlack) * r.norm() * n.norm();
+  return e1.cross(r).dot(n) > -slack * e1.norm() && r.cross(e2).dot(n) > -slack * e2.norm();
 }
 
 }  // namespace
@@ -104,7 +103,8 @@ bool triangles_cross(const WeldedMesh& mesh, const VertexTriple& face, std::int3
   // One shared vertex q: the triangles coincide with their wedges at q near q, and the
   // intersection of two convex sets holding q holds a segment out of q when it holds any
   // other point, so they meet beyond q exactly when the wedges share a direction: one of
-  // the two along their planes' common line.
+  // the two along their planes' common line. Only the face's interior counts: a hull edge
+  // lying on the surface (the other diagonal of a planar quad) touches, does not cross.
   const Vec3& q = mesh.vertices[shared[0]];
   const Vec3 e1 = mesh.vertices[own[0]] - q, e2 = mesh.vertices[own[1]] - q;
   const Vec3 f1 = mesh.vertices[theirs[0]] - q, f2 = mesh.vertices[theirs[1]] - q;
@@ -112,7 +112,7 @@ bool triangles_cross(const WeldedMesh& mesh, const VertexTriple& face, std::int3
   if (!(n_other.squaredNorm() > 0.0)) return false;  // a zero-area triangle lies in its neighbours
   const Vec3 line = n_face.cross(n_other);
   for (const Vec3& r : {line, Vec3(-line)})
-    if (in_wedge(r, e1, e2, n_face) && in_wedge(r, f1, f2, n_other)) return true;
+    if (in_wedge(r, e1, e2, n_face, true) && in_wedge(r, f1, f2, n_other, false)) return true;
   return false;
 }
 

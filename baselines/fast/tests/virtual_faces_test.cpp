@@ -29,8 +29,9 @@ TEST(TrianglesCross, SharedVertexEdgeAndNone) {
                                {0.2, 0.2, -1}, {0.2, 0.2, 1},    // 3, 4: a segment through the face
                                {-1, -1, 1}, {-1, -2, 1},         // 5, 6: away from the face
                                {0.5, 0.5, 0.5}, {2, 2, 2},      // 7, 8
-                               {0.3, 0.3, 0}};                   // 9: in the face's plane, inside it
-  const fast::WeldedMesh m = loose(v, {{0, 1, 2}, {0, 3, 4}, {0, 5, 6}, {1, 2, 7}, {1, 2, 9}, {3, 4, 8}, {5, 6, 8}, {9, 4, 8}});
+                               {0.3, 0.3, 0},                    // 9: in the face's plane, inside it
+                               {2, -0.5, 1}, {2, 0.5, -1}};      // 10, 11: a triangle through edge (0, 1)
+  const fast::WeldedMesh m = loose(v, {{0, 1, 2}, {0, 3, 4}, {0, 5, 6}, {1, 2, 7}, {1, 2, 9}, {3, 4, 8}, {5, 6, 8}, {9, 4, 8}, {0, 10, 11}});
   const fast::VertexTriple face{0, 1, 2};
   const double tol = 1e-12;
   EXPECT_FALSE(fast::triangles_cross(m, face, 0, tol));  // the same triangle
@@ -41,6 +42,7 @@ TEST(TrianglesCross, SharedVertexEdgeAndNone) {
   EXPECT_TRUE(fast::triangles_cross(m, face, 5, tol));   // no shared vertex, pierces the face
   EXPECT_FALSE(fast::triangles_cross(m, face, 6, tol));  // no shared vertex, apart
   EXPECT_TRUE(fast::triangles_cross(m, face, 7, tol));   // no shared vertex, touches the face at vertex 9
+  EXPECT_FALSE(fast::triangles_cross(m, face, 8, tol));  // shares vertex 0, meets the face's edge only
 }
 
 // Whether hull face `face` meets triangle t beyond their shared vertices, independently of

@@ -19,10 +19,10 @@ using VertexTriple = std::array<std::int32_t, 3>;
 // for collinear points).
 std::vector<VertexTriple> hull_faces(const WeldedMesh& mesh, const std::vector<std::int32_t>& vertices);
 
-// Whether `face` (mesh vertex ids) and mesh triangle `triangle` meet anywhere but in the
+// Whether mesh triangle `triangle` meets `face` (mesh vertex ids) anywhere but in the
 // vertices they share: closer than `tolerance` when they share none, in a segment out of
-// a shared vertex. Touching counts as crossing; a triangle in the face's plane (within
-// `tolerance`) lies on the hull's boundary and does not cross it.
+// a shared vertex into the face's interior. Touching the face counts as crossing it; a
+// triangle in the face's plane (within `tolerance`) lies on the hull's boundary.
 bool triangles_cross(const WeldedMesh& mesh, const VertexTriple& face, std::int32_t triangle, double tolerance);
 
 class SurfaceCrossing {
