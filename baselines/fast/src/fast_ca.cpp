@@ -59,18 +59,32 @@ FastCa::Evaluated FastCa::evaluate(const FrontPair& pair, const ccd::Pose& a_to_
 }
 
 FastCa::Contact FastCa::patch_distance(const HullNode& a, const HullNode& b, const ccd::Pose& a_to_b,
-                                       ccd::QueryStats& stats) const {
+                                       ccd::QueryStats& stats) {
+  auto place = [](const HullTree& tree, const HullNode& n, const ccd::Pose* pose, std::vector<PlacedTriangle>& out) {
+    out.clear();
+    for (std::int32_t s = n.first_slot; s < n.first_slot + n.slot_count; ++s) {
+      PlacedTriangle p{slot_triangle(tree, s), Vec3::Zero(), 0.0};
+      if (pose != nullptr)
+        for (Vec3& v : p.triangle.v) v = pose->apply(v);
+      p.centre = (p.triangle.v[0] + p.triangle.v[1] + p.triangle.v[2]) / 3.0;
+      for (const Vec3& v : p.triangle.v) p.radius = std::max(p.radius, (v - p.centre).norm());
+      out.push_back(p);
+    }
+  };
+  place(*moving_.tree, a, &a_to_b, patch_a_);
+  place(*fixed_.tree, b, nullptr, patch_b_);
   Contact best;
-  for (std::int32_t sa = a.first_slot; sa < a.first_slot + a.slot_count; ++sa) {
-    ccd::Triangle ta = slot_triangle(*moving_.tree, sa);
-    for (Vec3& v : ta.v) v = a_to_b.apply(v);
-    for (std::int32_t sb = b.first_slot; sb < b.first_slot + b.slot_count; ++sb) {
-      const ccd::ClosestPoints c = ccd::triangle_distance(ta, slot_triangle(*fixed_.tree, sb));
+  for (std::size_t i = 0; i < patch_a_.size(); ++i) {
+    const PlacedTriangle& ta = patch_a_[i];
+    for (std::size_t j = 0; j < patch_b_.size(); ++j) {
+      const PlacedTriangle& tb = patch_b_[j];
+      if ((ta.centre - tb.centre).norm() - ta.radius - tb.radius >= best.distance) continue;
+      const ccd::ClosestPoints c = ccd::triangle_distance(ta.triangle, tb.triangle);
       ++stats.tri_tests;
       if (c.distance < best.distance) {
         best.distance = c.distance;
-        best.slot_a = sa;
-        best.slot_b = sb;
+        best.slot_a = a.first_slot + static_cast<std::int32_t>(i);
+        best.slot_b = b.first_slot + static_cast<std::int32_t>(j);
         best.point_a = c.point_a;
         best.point_b = c.point_b;
       }
@@ -188,7 +202,8 @@ ccd::CcdResult FastCa::query(const ccd::CcdQuery& query) {
 
 std::size_t FastCa::memory_bytes() const {
   const std::size_t state = (front_.capacity() + next_front_.capacity()) * sizeof(FrontPair) +
-                            stack_.capacity() * sizeof(Evaluated);
+                            stack_.capacity() * sizeof(Evaluated) +
+                            (patch_a_.capacity() + patch_b_.capacity()) * sizeof(PlacedTriangle);
   return moving_.tree->memory_bytes() + state;
 }
 

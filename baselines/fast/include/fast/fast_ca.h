@@ -11,6 +11,7 @@
 #include "ccd/method.h"
 #include "ccd/mesh.h"
 #include "ccd/motion_bound.h"
+#include "ccd/triangle_distance.h"
 #include "fast/gjk_distance.h"
 #include "fast/preprocess.h"
 
@@ -63,8 +64,9 @@ class FastCa final : public ccd::CcdMethod {
   // `remaining`, or fills `contact` (distance at most the threshold).
   double advance(const ccd::Pose& a_to_b, double remaining, Contact& contact, ccd::QueryStats& stats);
   Evaluated evaluate(const FrontPair& pair, const ccd::Pose& a_to_b, const ccd::Vec3& guess, ccd::QueryStats& stats) const;
-  // Exact distance of the two leaves' patches, triangle by triangle.
-  Contact patch_distance(const HullNode& a, const HullNode& b, const ccd::Pose& a_to_b, ccd::QueryStats& stats) const;
+  // Exact distance of the two leaves' patches, triangle by triangle; a pair whose bounding
+  // spheres are no closer than the best distance so far is skipped (it cannot be closer).
+  Contact patch_distance(const HullNode& a, const HullNode& b, const ccd::Pose& a_to_b, ccd::QueryStats& stats);
 
   Preprocessed moving_, fixed_;
   FastCaOptions options_;
@@ -73,6 +75,12 @@ class FastCa final : public ccd::CcdMethod {
   double threshold_ = 0.0, clearance_ = 0.0;
   std::vector<FrontPair> front_, next_front_;
   std::vector<Evaluated> stack_;
+  struct PlacedTriangle {
+    ccd::Triangle triangle;  // fixed model frame
+    ccd::Vec3 centre;
+    double radius;  // of a sphere about centre holding the triangle
+  };
+  std::vector<PlacedTriangle> patch_a_, patch_b_;  // patch_distance's leaves
   std::size_t critical_ = 0;  // front index of the pair that set the last step: tried first
 };
 
