@@ -74,22 +74,36 @@ FastCa::Contact FastCa::patch_distance(const HullNode& a, const HullNode& b, con
   place(*moving_.tree, a, &a_to_b, patch_a_);
   place(*fixed_.tree, b, nullptr, patch_b_);
   Contact best;
-  for (std::size_t i = 0; i < patch_a_.size(); ++i) {
-    const PlacedTriangle& ta = patch_a_[i];
+  auto test = [&](std::size_t i, std::size_t j) {
+    const ccd::ClosestPoints c = ccd::triangle_distance(patch_a_[i].triangle, patch_b_[j].triangle);
+    ++stats.tri_tests;
+    if (c.distance < best.distance) {
+      best.distance = c.distance;
+      best.slot_a = a.first_slot + static_cast<std::int32_t>(i);
+      best.slot_b = b.first_slot + static_cast<std::int32_t>(j);
+      best.point_a = c.point_a;
+      best.point_b = c.point_b;
+    }
+  };
+  // The pair of the nearest sphere bounds first: a small best distance early skips most.
+  std::size_t first_i = 0, first_j = 0;
+  double nearest = kInfinity;
+  for (std::size_t i = 0; i < patch_a_.size(); ++i)
     for (std::size_t j = 0; j < patch_b_.size(); ++j) {
-      const PlacedTriangle& tb = patch_b_[j];
-      if ((ta.centre - tb.centre).norm() - ta.radius - tb.radius >= best.distance) continue;
-      const ccd::ClosestPoints c = ccd::triangle_distance(ta.triangle, tb.triangle);
-      ++stats.tri_tests;
-      if (c.distance < best.distance) {
-        best.distance = c.distance;
-        best.slot_a = a.first_slot + static_cast<std::int32_t>(i);
-        best.slot_b = b.first_slot + static_cast<std::int32_t>(j);
-        best.point_a = c.point_a;
-        best.point_b = c.point_b;
+      const double d = (patch_a_[i].centre - patch_b_[j].centre).norm() - patch_a_[i].radius - patch_b_[j].radius;
+      if (d < nearest) {
+        nearest = d;
+        first_i = i;
+        first_j = j;
       }
     }
-  }
+  test(first_i, first_j);
+  for (std::size_t i = 0; i < patch_a_.size(); ++i)
+    for (std::size_t j = 0; j < patch_b_.size(); ++j) {
+      const PlacedTriangle &ta = patch_a_[i], &tb = patch_b_[j];
+      if ((i != first_i || j != first_j) && (ta.centre - tb.centre).norm() - ta.radius - tb.radius < best.distance)
+        test(i, j);
+    }
   return best;
 }
 
