@@ -89,17 +89,30 @@ bool triangles_cross(const WeldedMesh& mesh, const VertexTriple& face, std::int3
   if (!(unit > 0.0)) return false;
   // A triangle in the face's plane lies on the hull's boundary: it cannot pass through it
   // (qhull triangulates a patch's flat facets its own way, overlapping the mesh's).
-  bool in_plane = true;
-  for (std::int32_t v : other) in_plane &= std::abs(normal.dot(mesh.vertices[v] - p)) <= tolerance * unit;
+  bool in_plane = true, above = true, below = true;
+  for (std::int32_t v : other) {
+    const double height = normal.dot(mesh.vertices[v] - p);
+    in_plane &= std::abs(height) <= tolerance * unit;
+    above &= height > tolerance * unit;
+    below &= height < -tolerance * unit;
+  }
   if (in_plane) return false;
-  std::vector<std::int32_t> shared, own, theirs;
-  for (std::int32_t v : face) (std::find(other.begin(), other.end(), v) != other.end() ? shared : own).push_back(v);
+  // Shared vertices, and the face's and the triangle's other vertices.
+  std::int32_t shared[3], own[3], theirs[3];
+  int shared_count = 0, own_count = 0, their_count = 0;  // own_count + shared_count == 3
+  for (std::int32_t v : face)
+    if (std::find(other.begin(), other.end(), v) != other.end()) shared[shared_count++] = v;
+    else own[own_count++] = v;
   for (std::int32_t v : other)
-    if (std::find(face.begin(), face.end(), v) == face.end()) theirs.push_back(v);
-  if (shared.empty())
+    if (std::find(face.begin(), face.end(), v) == face.end()) theirs[their_count++] = v;
+  if (shared_count == 0) {
+    // Wholly on one side of the face's plane, farther than the tolerance: apart (the cheap
+    // first test of Moller's triangle test), else the exact distance.
+    if (above || below) return false;
     return ccd::triangle_distance(triangle_of(mesh, face), triangle_of(mesh, other)).distance <= tolerance;
+  }
   // Out of their planes, triangles sharing an edge meet only on its line.
-  if (shared.size() != 1) return false;
+  if (shared_count != 1) return false;
   // One shared vertex q: the triangles coincide with their wedges at q near q, and the
   // intersection of two convex sets holding q holds a segment out of q when it holds any
   // other point, so they meet beyond q exactly when the wedges share a direction: one of
