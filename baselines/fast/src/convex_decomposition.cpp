@@ -42,8 +42,10 @@ Plane face_plane(const WeldedMesh& mesh, std::int32_t f, double orientation) {
 
 double mesh_orientation(const WeldedMesh& mesh) { return signed_volume(mesh) < 0.0 ? -1.0 : 1.0; }
 
-// The virtual-face test of one patch as it grows: hull faces found not to cross are kept,
-// since the set of triangles they are tested against only shrinks as the patch grows.
+// The virtual-face test of one patch as it grows: the hull faces of an accepted growth are
+// kept as clear, since the triangles they are tested against only become fewer as the
+// patch grows. (Faces of a refused growth were tested without its candidate's triangle,
+// so they are not kept.)
 class VirtualFaceTest {
  public:
   VirtualFaceTest(const WeldedMesh& mesh, double tolerance) : mesh_(mesh), crossing_(mesh, tolerance) {}
@@ -54,12 +56,14 @@ class VirtualFaceTest {
   // the surface outside the patch and the candidate.
   bool admits(const std::vector<std::int32_t>& vertices, const std::vector<std::int32_t>& patch_of_triangle,
               std::int32_t patch, std::int32_t candidate) {
+    tested_.clear();
     for (VertexTriple face : hull_faces(mesh_, vertices)) {
       std::sort(face.begin(), face.end());
       if (clear_.count(face)) continue;
       if (crossing_.crosses(face, patch_of_triangle, patch, candidate)) return false;
-      clear_.insert(face);
+      tested_.push_back(face);
     }
+    clear_.insert(tested_.begin(), tested_.end());
     return true;
   }
 
@@ -67,6 +71,7 @@ class VirtualFaceTest {
   const WeldedMesh& mesh_;
   SurfaceCrossing crossing_;
   std::set<VertexTriple> clear_;
+  std::vector<VertexTriple> tested_;
 };
 
 }  // namespace
