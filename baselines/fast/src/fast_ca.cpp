@@ -85,25 +85,36 @@ FastCa::Contact FastCa::patch_distance(const HullNode& a, const HullNode& b, con
       best.point_b = c.point_b;
     }
   };
-  // The pair of the nearest sphere bounds first: a small best distance early skips most.
-  std::size_t first_i = 0, first_j = 0;
-  double nearest = kInfinity;
-  for (std::size_t i = 0; i < patch_a_.size(); ++i)
-    for (std::size_t j = 0; j < patch_b_.size(); ++j) {
-      const double d = (patch_a_[i].centre - patch_b_[j].centre).norm() - patch_a_[i].radius - patch_b_[j].radius;
-      if (d < nearest) {
-        nearest = d;
-        first_i = i;
-        first_j = j;
-      }
-    }
+  // A sphere about B's patch, to skip a whole row of A's triangle at once.
+  Vec3 centre_b = Vec3::Zero();
+  for (const PlacedTriangle& t : patch_b_) centre_b += t.centre;
+  centre_b /= static_cast<double>(patch_b_.size());
+  double radius_b = 0.0;
+  for (const PlacedTriangle& t : patch_b_) radius_b = std::max(radius_b, (t.centre - centre_b).norm() + t.radius);
+  // Sphere bounds compared squared: |ca - cb| < best + ra + rb, both sides non-negative.
+  auto may_be_closer = [&](const Vec3& ca, double ra, const Vec3& cb, double rb) {
+    const double reach = best.distance + ra + rb;
+    return (ca - cb).squaredNorm() < reach * reach;
+  };
+  // A likely near pair first, so that the best distance is small early and most pairs are
+  // skipped: A's triangle nearest B's centre, then B's triangle nearest it.
+  auto nearest = [](const std::vector<PlacedTriangle>& patch, const Vec3& x) {
+    std::size_t k = 0;
+    for (std::size_t i = 1; i < patch.size(); ++i)
+      if ((patch[i].centre - x).squaredNorm() < (patch[k].centre - x).squaredNorm()) k = i;
+    return k;
+  };
+  const std::size_t first_i = nearest(patch_a_, centre_b);
+  const std::size_t first_j = nearest(patch_b_, patch_a_[first_i].centre);
   test(first_i, first_j);
-  for (std::size_t i = 0; i < patch_a_.size(); ++i)
+  for (std::size_t i = 0; i < patch_a_.size(); ++i) {
+    const PlacedTriangle& ta = patch_a_[i];
+    if (!may_be_closer(ta.centre, ta.radius, centre_b, radius_b)) continue;
     for (std::size_t j = 0; j < patch_b_.size(); ++j) {
-      const PlacedTriangle &ta = patch_a_[i], &tb = patch_b_[j];
-      if ((i != first_i || j != first_j) && (ta.centre - tb.centre).norm() - ta.radius - tb.radius < best.distance)
-        test(i, j);
+      const PlacedTriangle& tb = patch_b_[j];
+      if ((i != first_i || j != first_j) && may_be_closer(ta.centre, ta.radius, tb.centre, tb.radius)) test(i, j);
     }
+  }
   return best;
 }
 

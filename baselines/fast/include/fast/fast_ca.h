@@ -64,8 +64,9 @@ class FastCa final : public ccd::CcdMethod {
   // `remaining`, or fills `contact` (distance at most the threshold).
   double advance(const ccd::Pose& a_to_b, double remaining, Contact& contact, ccd::QueryStats& stats);
   Evaluated evaluate(const FrontPair& pair, const ccd::Pose& a_to_b, const ccd::Vec3& guess, ccd::QueryStats& stats) const;
-  // Exact distance of the two leaves' patches, triangle by triangle; a pair whose bounding
-  // spheres are no closer than the best distance so far is skipped (it cannot be closer).
+  // Exact distance of the two leaves' patches, triangle by triangle; a pair (or a row of
+  // A's triangle against B's whole patch) whose bounding spheres are no closer than the
+  // best distance so far is skipped: it cannot be closer.
   Contact patch_distance(const HullNode& a, const HullNode& b, const ccd::Pose& a_to_b, ccd::QueryStats& stats);
 
   Preprocessed moving_, fixed_;
