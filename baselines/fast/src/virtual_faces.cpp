@@ -99,7 +99,7 @@ bool triangles_cross(const WeldedMesh& mesh, const VertexTriple& face, std::int3
   if (in_plane) return false;
   // Shared vertices, and the face's and the triangle's other vertices.
   std::int32_t shared[3], own[3], theirs[3];
-  int shared_count = 0, own_count = 0, their_count = 0;  // own_count + shared_count == 3
+  int shared_count = 0, own_count = 0, their_count = 0;
   for (std::int32_t v : face)
     if (std::find(other.begin(), other.end(), v) != other.end()) shared[shared_count++] = v;
     else own[own_count++] = v;
@@ -111,8 +111,9 @@ bool triangles_cross(const WeldedMesh& mesh, const VertexTriple& face, std::int3
     if (above || below) return false;
     return ccd::triangle_distance(triangle_of(mesh, face), triangle_of(mesh, other)).distance <= tolerance;
   }
-  // Out of their planes, triangles sharing an edge meet only on its line.
-  if (shared_count != 1) return false;
+  // Out of their planes, triangles sharing an edge meet only on its line; a triangle
+  // naming a vertex twice has no area to cross with.
+  if (shared_count != 1 || own_count != 2 || their_count != 2) return false;
   // One shared vertex q: the triangles coincide with their wedges at q near q, and the
   // intersection of two convex sets holding q holds a segment out of q when it holds any
   // other point, so they meet beyond q exactly when the wedges share a direction: one of
