@@ -59,60 +59,50 @@ FastCa::Evaluated FastCa::evaluate(const FrontPair& pair, const ccd::Pose& a_to_
 }
 
 FastCa::Contact FastCa::patch_distance(const HullNode& a, const HullNode& b, const ccd::Pose& a_to_b,
-                                       ccd::QueryStats& stats) {
-  auto place = [](const HullTree& tree, const HullNode& n, const ccd::Pose* pose, std::vector<PlacedTriangle>& out) {
+                                       const Vec3& normal, ccd::QueryStats& stats) {
+  // Each triangle with its extent along the hulls' direction n: A's farthest point along
+  // n, B's nearest.
+  auto place = [&](const HullTree& tree, const HullNode& n, const ccd::Pose* pose, std::vector<PlacedTriangle>& out) {
     out.clear();
     for (std::int32_t s = n.first_slot; s < n.first_slot + n.slot_count; ++s) {
-      PlacedTriangle p{slot_triangle(tree, s), Vec3::Zero(), 0.0};
+      PlacedTriangle p{slot_triangle(tree, s), Vec3::Zero(), 0.0, 0.0, s};
       if (pose != nullptr)
         for (Vec3& v : p.triangle.v) v = pose->apply(v);
       p.centre = (p.triangle.v[0] + p.triangle.v[1] + p.triangle.v[2]) / 3.0;
       for (const Vec3& v : p.triangle.v) p.radius = std::max(p.radius, (v - p.centre).norm());
+      double lo = kInfinity, hi = -kInfinity;
+      for (const Vec3& v : p.triangle.v) {
+        lo = std::min(lo, v.dot(normal));
+        hi = std::max(hi, v.dot(normal));
+      }
+      p.extent = pose != nullptr ? hi : lo;
       out.push_back(p);
     }
   };
   place(*moving_.tree, a, &a_to_b, patch_a_);
   place(*fixed_.tree, b, nullptr, patch_b_);
+  // Two triangles are at least b's extent - a's extent apart (their projections on n).
+  // A's triangles farthest along n first and B's nearest first: the likely closest pairs
+  // come first, and a row, then the rest, ends once that bound reaches the best distance.
+  std::sort(patch_a_.begin(), patch_a_.end(), [](const PlacedTriangle& x, const PlacedTriangle& y) { return x.extent > y.extent; });
+  std::sort(patch_b_.begin(), patch_b_.end(), [](const PlacedTriangle& x, const PlacedTriangle& y) { return x.extent < y.extent; });
   Contact best;
-  auto test = [&](std::size_t i, std::size_t j) {
-    const ccd::ClosestPoints c = ccd::triangle_distance(patch_a_[i].triangle, patch_b_[j].triangle);
-    ++stats.tri_tests;
-    if (c.distance < best.distance) {
-      best.distance = c.distance;
-      best.slot_a = a.first_slot + static_cast<std::int32_t>(i);
-      best.slot_b = b.first_slot + static_cast<std::int32_t>(j);
-      best.point_a = c.point_a;
-      best.point_b = c.point_b;
-    }
-  };
-  // A sphere about B's patch, to skip a whole row of A's triangle at once.
-  Vec3 centre_b = Vec3::Zero();
-  for (const PlacedTriangle& t : patch_b_) centre_b += t.centre;
-  centre_b /= static_cast<double>(patch_b_.size());
-  double radius_b = 0.0;
-  for (const PlacedTriangle& t : patch_b_) radius_b = std::max(radius_b, (t.centre - centre_b).norm() + t.radius);
-  // Sphere bounds compared squared: |ca - cb| < best + ra + rb, both sides non-negative.
-  auto may_be_closer = [&](const Vec3& ca, double ra, const Vec3& cb, double rb) {
-    const double reach = best.distance + ra + rb;
-    return (ca - cb).squaredNorm() < reach * reach;
-  };
-  // A likely near pair first, so that the best distance is small early and most pairs are
-  // skipped: A's triangle nearest B's centre, then B's triangle nearest it.
-  auto nearest = [](const std::vector<PlacedTriangle>& patch, const Vec3& x) {
-    std::size_t k = 0;
-    for (std::size_t i = 1; i < patch.size(); ++i)
-      if ((patch[i].centre - x).squaredNorm() < (patch[k].centre - x).squaredNorm()) k = i;
-    return k;
-  };
-  const std::size_t first_i = nearest(patch_a_, centre_b);
-  const std::size_t first_j = nearest(patch_b_, patch_a_[first_i].centre);
-  test(first_i, first_j);
-  for (std::size_t i = 0; i < patch_a_.size(); ++i) {
-    const PlacedTriangle& ta = patch_a_[i];
-    if (!may_be_closer(ta.centre, ta.radius, centre_b, radius_b)) continue;
-    for (std::size_t j = 0; j < patch_b_.size(); ++j) {
-      const PlacedTriangle& tb = patch_b_[j];
-      if ((i != first_i || j != first_j) && may_be_closer(ta.centre, ta.radius, tb.centre, tb.radius)) test(i, j);
+  for (const PlacedTriangle& ta : patch_a_) {
+    if (patch_b_.front().extent - ta.extent >= best.distance) break;
+    for (const PlacedTriangle& tb : patch_b_) {
+      if (tb.extent - ta.extent >= best.distance) break;
+      // Nor can a pair whose bounding spheres are no closer than the best distance.
+      const double reach = best.distance + ta.radius + tb.radius;
+      if ((ta.centre - tb.centre).squaredNorm() >= reach * reach) continue;
+      const ccd::ClosestPoints c = ccd::triangle_distance(ta.triangle, tb.triangle);
+      ++stats.tri_tests;
+      if (c.distance < best.distance) {
+        best.distance = c.distance;
+        best.slot_a = ta.slot;
+        best.slot_b = tb.slot;
+        best.point_a = c.point_a;
+        best.point_b = c.point_b;
+      }
     }
   }
   return best;
@@ -149,7 +139,7 @@ double FastCa::advance(const ccd::Pose& a_to_b, double remaining, Contact& conta
         if (e.lower_bound <= threshold_) {
           // Hulls may touch where the surfaces do not: only the patches' own triangles
           // decide a contact. Their distance bounds the step with eq. 3.5.
-          const Contact c = patch_distance(na, nb, a_to_b, stats);
+          const Contact c = patch_distance(na, nb, a_to_b, e.normal, stats);
           if (c.distance <= threshold_) {
             touching = true;
             if (c.distance < contact.distance) contact = c;

@@ -64,10 +64,11 @@ class FastCa final : public ccd::CcdMethod {
   // `remaining`, or fills `contact` (distance at most the threshold).
   double advance(const ccd::Pose& a_to_b, double remaining, Contact& contact, ccd::QueryStats& stats);
   Evaluated evaluate(const FrontPair& pair, const ccd::Pose& a_to_b, const ccd::Vec3& guess, ccd::QueryStats& stats) const;
-  // Exact distance of the two leaves' patches, triangle by triangle; a pair (or a row of
-  // A's triangle against B's whole patch) whose bounding spheres are no closer than the
-  // best distance so far is skipped: it cannot be closer.
-  Contact patch_distance(const HullNode& a, const HullNode& b, const ccd::Pose& a_to_b, ccd::QueryStats& stats);
+  // Exact distance of the two leaves' patches, triangle by triangle; pairs that cannot be
+  // closer than the best distance so far, by their projections on `normal` (the hulls'
+  // direction from a to b, fixed model frame) or by their bounding spheres, are skipped.
+  Contact patch_distance(const HullNode& a, const HullNode& b, const ccd::Pose& a_to_b, const ccd::Vec3& normal,
+                         ccd::QueryStats& stats);
 
   Preprocessed moving_, fixed_;
   FastCaOptions options_;
@@ -80,6 +81,8 @@ class FastCa final : public ccd::CcdMethod {
     ccd::Triangle triangle;  // fixed model frame
     ccd::Vec3 centre;
     double radius;  // of a sphere about centre holding the triangle
+    double extent;  // along patch_distance's normal: the moving one's largest, the fixed one's smallest
+    std::int32_t slot;
   };
   std::vector<PlacedTriangle> patch_a_, patch_b_;  // patch_distance's leaves
   std::size_t critical_ = 0;  // front index of the pair that set the last step: tried first
