@@ -29,14 +29,15 @@ FastCaOptions fast_options(const ccd::MethodSettings& settings) {
     else if (key == "max_iterations") o.max_iterations = static_cast<int>(ccd::setting_number("fast", key, value, 1.0, 1e9));
     else if (key == "tracking") o.front_tracking = ccd::setting_switch("fast", key, value);
     else if (key == "cache") o.cache_dir = value;
+    else if (key == "decomposition") o.decomposition = patch_bound_from_name(value);
     else throw std::invalid_argument("unknown fast setting '" + key + "'");
   }
   return o;
 }
 
 FastCa::FastCa(const ccd::Mesh& moving, const ccd::Mesh& fixed, const FastCaOptions& options)
-    : moving_(preprocess(moving, options.cache_dir)),
-      fixed_(&moving == &fixed ? moving_ : preprocess(fixed, options.cache_dir)),
+    : moving_(preprocess(moving, options.cache_dir, options.decomposition)),
+      fixed_(&moving == &fixed ? moving_ : preprocess(fixed, options.cache_dir, options.decomposition)),
       options_(options) {}
 
 FastCa::Evaluated FastCa::evaluate(const FrontPair& pair, const ccd::Pose& a_to_b, const Vec3& guess,
@@ -44,8 +45,8 @@ FastCa::Evaluated FastCa::evaluate(const FrontPair& pair, const ccd::Pose& a_to_
   const HullNode& na = moving_.tree->node(pair.a);
   const HullNode& nb = fixed_.tree->node(pair.b);
   Evaluated e{pair, 0.0, Vec3::Zero(), 0.0};
-  const GjkResult g = gjk_distance({moving_.tree->hull_vertices(na), na.vertex_count}, a_to_b.rotation,
-                                   a_to_b.translation, {fixed_.tree->hull_vertices(nb), nb.vertex_count},
+  const GjkResult g = gjk_distance(moving_.tree->convex_vertices(na), a_to_b.rotation, a_to_b.translation,
+                                   fixed_.tree->convex_vertices(nb),
                                    e.pair.simplex, guess, 0.01 * threshold_);
   ++stats.bv_tests;
   e.lower_bound = g.lower_bound;
@@ -58,18 +59,47 @@ FastCa::Evaluated FastCa::evaluate(const FrontPair& pair, const ccd::Pose& a_to_
 }
 
 FastCa::Contact FastCa::patch_distance(const HullNode& a, const HullNode& b, const ccd::Pose& a_to_b,
-                                       ccd::QueryStats& stats) const {
+                                       const Vec3& normal, ccd::QueryStats& stats) {
+  // Each triangle with its extent along the hulls' direction n: A's farthest point along
+  // n, B's nearest.
+  auto place = [&](const HullTree& tree, const HullNode& n, const ccd::Pose* pose, std::vector<PlacedTriangle>& out) {
+    out.clear();
+    for (std::int32_t s = n.first_slot; s < n.first_slot + n.slot_count; ++s) {
+      PlacedTriangle p{slot_triangle(tree, s), Vec3::Zero(), 0.0, 0.0, s};
+      if (pose != nullptr)
+        for (Vec3& v : p.triangle.v) v = pose->apply(v);
+      p.centre = (p.triangle.v[0] + p.triangle.v[1] + p.triangle.v[2]) / 3.0;
+      for (const Vec3& v : p.triangle.v) p.radius = std::max(p.radius, (v - p.centre).norm());
+      double lo = kInfinity, hi = -kInfinity;
+      for (const Vec3& v : p.triangle.v) {
+        lo = std::min(lo, v.dot(normal));
+        hi = std::max(hi, v.dot(normal));
+      }
+      p.extent = pose != nullptr ? hi : lo;
+      out.push_back(p);
+    }
+  };
+  place(*moving_.tree, a, &a_to_b, patch_a_);
+  place(*fixed_.tree, b, nullptr, patch_b_);
+  // Two triangles are at least b's extent - a's extent apart (their projections on n).
+  // A's triangles farthest along n first and B's nearest first: the likely closest pairs
+  // come first, and a row, then the rest, ends once that bound reaches the best distance.
+  std::sort(patch_a_.begin(), patch_a_.end(), [](const PlacedTriangle& x, const PlacedTriangle& y) { return x.extent > y.extent; });
+  std::sort(patch_b_.begin(), patch_b_.end(), [](const PlacedTriangle& x, const PlacedTriangle& y) { return x.extent < y.extent; });
   Contact best;
-  for (std::int32_t sa = a.first_slot; sa < a.first_slot + a.slot_count; ++sa) {
-    ccd::Triangle ta = slot_triangle(*moving_.tree, sa);
-    for (Vec3& v : ta.v) v = a_to_b.apply(v);
-    for (std::int32_t sb = b.first_slot; sb < b.first_slot + b.slot_count; ++sb) {
-      const ccd::ClosestPoints c = ccd::triangle_distance(ta, slot_triangle(*fixed_.tree, sb));
+  for (const PlacedTriangle& ta : patch_a_) {
+    if (patch_b_.front().extent - ta.extent >= best.distance) break;
+    for (const PlacedTriangle& tb : patch_b_) {
+      if (tb.extent - ta.extent >= best.distance) break;
+      // Nor can a pair whose bounding spheres are no closer than the best distance.
+      const double reach = best.distance + ta.radius + tb.radius;
+      if ((ta.centre - tb.centre).squaredNorm() >= reach * reach) continue;
+      const ccd::ClosestPoints c = ccd::triangle_distance(ta.triangle, tb.triangle);
       ++stats.tri_tests;
       if (c.distance < best.distance) {
         best.distance = c.distance;
-        best.slot_a = sa;
-        best.slot_b = sb;
+        best.slot_a = ta.slot;
+        best.slot_b = tb.slot;
         best.point_a = c.point_a;
         best.point_b = c.point_b;
       }
@@ -109,7 +139,7 @@ double FastCa::advance(const ccd::Pose& a_to_b, double remaining, Contact& conta
         if (e.lower_bound <= threshold_) {
           // Hulls may touch where the surfaces do not: only the patches' own triangles
           // decide a contact. Their distance bounds the step with eq. 3.5.
-          const Contact c = patch_distance(na, nb, a_to_b, stats);
+          const Contact c = patch_distance(na, nb, a_to_b, e.normal, stats);
           if (c.distance <= threshold_) {
             touching = true;
             if (c.distance < contact.distance) contact = c;
@@ -187,7 +217,8 @@ ccd::CcdResult FastCa::query(const ccd::CcdQuery& query) {
 
 std::size_t FastCa::memory_bytes() const {
   const std::size_t state = (front_.capacity() + next_front_.capacity()) * sizeof(FrontPair) +
-                            stack_.capacity() * sizeof(Evaluated);
+                            stack_.capacity() * sizeof(Evaluated) +
+                            (patch_a_.capacity() + patch_b_.capacity()) * sizeof(PlacedTriangle);
   return moving_.tree->memory_bytes() + state;
 }
 

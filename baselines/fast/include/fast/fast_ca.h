@@ -11,6 +11,7 @@
 #include "ccd/method.h"
 #include "ccd/mesh.h"
 #include "ccd/motion_bound.h"
+#include "ccd/triangle_distance.h"
 #include "fast/gjk_distance.h"
 #include "fast/preprocess.h"
 
@@ -22,9 +23,11 @@ struct FastCaOptions {
   int max_iterations = 1000000;  // per query; beyond it the query reports iteration_limit
   bool front_tracking = true;    // restart each iteration from the last front, else the roots
   std::string cache_dir = default_cache_dir();  // empty: no cache
+  PatchBound decomposition = DecompositionOptions{}.bound;  // what bounds a convex patch
 };
 
-// Reads "key=value" settings (contact_margin, max_iterations, tracking, cache); throws
+// Reads "key=value" settings (contact_margin, max_iterations, tracking, cache,
+// decomposition=virtual_faces|depth); throws
 // std::invalid_argument naming an unknown key or a bad value.
 FastCaOptions fast_options(const ccd::MethodSettings& settings);
 
@@ -61,8 +64,11 @@ class FastCa final : public ccd::CcdMethod {
   // `remaining`, or fills `contact` (distance at most the threshold).
   double advance(const ccd::Pose& a_to_b, double remaining, Contact& contact, ccd::QueryStats& stats);
   Evaluated evaluate(const FrontPair& pair, const ccd::Pose& a_to_b, const ccd::Vec3& guess, ccd::QueryStats& stats) const;
-  // Exact distance of the two leaves' patches, triangle by triangle.
-  Contact patch_distance(const HullNode& a, const HullNode& b, const ccd::Pose& a_to_b, ccd::QueryStats& stats) const;
+  // Exact distance of the two leaves' patches, triangle by triangle; pairs that cannot be
+  // closer than the best distance so far, by their projections on `normal` (the hulls'
+  // direction from a to b, fixed model frame) or by their bounding spheres, are skipped.
+  Contact patch_distance(const HullNode& a, const HullNode& b, const ccd::Pose& a_to_b, const ccd::Vec3& normal,
+                         ccd::QueryStats& stats);
 
   Preprocessed moving_, fixed_;
   FastCaOptions options_;
@@ -71,6 +77,14 @@ class FastCa final : public ccd::CcdMethod {
   double threshold_ = 0.0, clearance_ = 0.0;
   std::vector<FrontPair> front_, next_front_;
   std::vector<Evaluated> stack_;
+  struct PlacedTriangle {
+    ccd::Triangle triangle;  // fixed model frame
+    ccd::Vec3 centre;
+    double radius;  // of a sphere about centre holding the triangle
+    double extent;  // along patch_distance's normal: the moving one's largest, the fixed one's smallest
+    std::int32_t slot;
+  };
+  std::vector<PlacedTriangle> patch_a_, patch_b_;  // patch_distance's leaves
   std::size_t critical_ = 0;  // front index of the pair that set the last step: tried first
 };
 
