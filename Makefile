@@ -48,8 +48,10 @@ RUN_WITH ?= serial
 PARALLEL_ARGS ?=
 # RUN_WITH=parallel on one machine: timed cells at once, each pinned to a core of its own.
 TIMED_JOBS ?= 1
-# Scaling runs every method of the registry but these (FCL's public path: seconds a query at 1M triangles).
-SCALING_SKIP_METHODS ?= fcl
+# Scaling runs every method of the registry but these: FCL's public path (seconds a query at
+# 1M triangles), and the FAST-like, whose virtual-face
+# decomposition of the larger sizes takes longer than the whole run (README.md, "Run time").
+SCALING_SKIP_METHODS ?= fcl,fast
 # Where the FAST-like keeps its offline preprocessing (baselines/fast/README.md).
 export FAST_CACHE_DIR ?= $(RESULTS_DIR)/cache/fast
 # Each target that writes results records what produced them: results/provenance/TARGET.json.
