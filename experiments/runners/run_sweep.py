@@ -8,7 +8,7 @@ Settings swept (SWEEPS below, one entry per method: adding a method's sweep is a
 rows there; a method without an entry is not swept): RSS-CA's distance threshold from 1e-1 to 1e-6 and each of
 its techniques switched off or retuned at the default threshold (an ablation); the same
 for RSS-CA-ToC (each addition over RSS-CA off, the split ratio, the margin, the leaf size); the
-FAST-like's threshold; FCL's only knob for meshes, its bounding volume. FCL's public
+FAST-like's threshold and its other decomposition (the depth bound); FCL's only knob for meshes, its bounding volume. FCL's public
 continuousCollide has no setting that changes its answers and takes 0.1 to 1 s a query,
 so it is not swept (its shoot rows show how it fails).
 
@@ -65,7 +65,7 @@ SWEEPS = {
         ("leaf_size=4", ["leaf_size=4"]),
         ("all_off", ["stage1=off", "directional=off", "center_bound=off"]),
     ),
-    "fast": thresholds(),
+    "fast": thresholds() + settings(("decomposition=depth", ["decomposition=depth"])),
     "fcl-oriented": settings(("bv=obbrss", ["bv=obbrss"]), ("bv=rss", ["bv=rss"])),
 }
 SETTINGS = [(method, name, extra) for method, rows in SWEEPS.items() for name, extra in rows]
