@@ -144,12 +144,9 @@ class Traversal {
   // already farther apart than the minimum so far. Either way a slab between two convex
   // sets, so the entry's normal serves the directional bound too.
   void triangle_pair(std::int32_t sa, std::int32_t sb) {
-    const auto& ta = a_.slot_triangle(sa);
-    const auto& tb = b_.slot_triangle(sb);
-    const Triangle tri_a{{pose_.apply(a_.vertex(ta[0])), pose_.apply(a_.vertex(ta[1])), pose_.apply(a_.vertex(ta[2]))}};
-    const Triangle tri_b{{b_.vertex(tb[0]), b_.vertex(tb[1]), b_.vertex(tb[2])}};
-    const float radius_a = round_up(std::sqrt(std::max(
-        {a_.vertex(ta[0]).squaredNorm(), a_.vertex(ta[1]).squaredNorm(), a_.vertex(ta[2]).squaredNorm()})));
+    const Triangle tri_a = slot_triangle_at(a_, sa, pose_);
+    const Triangle tri_b = slot_triangle_of(b_, sb);
+    const float radius_a = round_up(slot_radius_bound(a_, sa));
     Vec3 center_a, center_b;
     double ra, rb;
     triangle_sphere(tri_a, &center_a, &ra);

@@ -5,6 +5,9 @@
 // (RSS-CA-ToC). Internal to the library.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include "ccd/bvh.h"
 #include "ccd/motion.h"
 #include "ccd/triangle_distance.h"
@@ -24,6 +27,25 @@ inline ClosestPoints slab_bound(const Vec3& from, const Vec3& n, double gap, dou
 // do not already exceed `cutoff`. `center_a` receives na's centre in b's frame.
 ClosestPoints node_pair_bound(const RssNode& na, const RssNode& nb, const Pose& a_to_b, double cutoff, bool exact,
                               Vec3* center_a = nullptr);
+
+// Triangle `slot` of `bvh`, its vertices mapped by `pose`.
+inline Triangle slot_triangle_at(const RssBvh& bvh, std::int32_t slot, const Pose& pose) {
+  const auto& t = bvh.slot_triangle(slot);
+  return {{pose.apply(bvh.vertex(t[0])), pose.apply(bvh.vertex(t[1])), pose.apply(bvh.vertex(t[2]))}};
+}
+
+// Triangle `slot` of `bvh` in its model's own coordinates.
+inline Triangle slot_triangle_of(const RssBvh& bvh, std::int32_t slot) {
+  const auto& t = bvh.slot_triangle(slot);
+  return {{bvh.vertex(t[0]), bvh.vertex(t[1]), bvh.vertex(t[2])}};
+}
+
+// max |x| over triangle `slot`'s vertices, from the model origin (eq. 3.4's radius).
+inline double slot_radius_bound(const RssBvh& bvh, std::int32_t slot) {
+  const auto& t = bvh.slot_triangle(slot);
+  return std::sqrt(std::max(
+      {bvh.vertex(t[0]).squaredNorm(), bvh.vertex(t[1]).squaredNorm(), bvh.vertex(t[2]).squaredNorm()}));
+}
 
 // Centroid and the farthest vertex from it: a sphere that holds the triangle.
 void triangle_sphere(const Triangle& t, Vec3* center, double* radius);

@@ -85,7 +85,7 @@ class TocSearch {
     front.clear();
     auto add = [&](std::int32_t a, std::int32_t b, double distance, double time) {
       const bool triangles = a < 0;
-      const float radius_a = triangles ? round_up(triangle_radius_bound(~a)) : a_.node(a).radius_bound;
+      const float radius_a = triangles ? round_up(slot_radius_bound(a_, ~a)) : a_.node(a).radius_bound;
       if (distance - motion_bound_undirected(velocity_, radius_a) * (now_ - time) > cutoff) return;
       front.push_back({triangles ? ~a : a, b, triangles ? FrontNode::kTrianglePair : std::int16_t{0}, 0, radius_a,
                        distance, Vec3::Zero(), time});
@@ -95,10 +95,10 @@ class TocSearch {
   }
 
  private:
-  double triangle_radius_bound(std::int32_t slot) const {
-    const auto& t = a_.slot_triangle(slot);
-    return std::sqrt(
-        std::max({a_.vertex(t[0]).squaredNorm(), a_.vertex(t[1]).squaredNorm(), a_.vertex(t[2]).squaredNorm()}));
+  // Puts a pair to wait in the heap.
+  void wait(const TimedPair& p) {
+    queue_.push_back(p);
+    std::push_heap(queue_.begin(), queue_.end(), later);
   }
 
   Evaluated evaluate(std::int32_t a, std::int32_t b) {
@@ -117,12 +117,9 @@ class TocSearch {
 
   // Close, a triangle pair's bound is its exact distance; far, its spheres'.
   Evaluated triangle_pair(std::int32_t sa, std::int32_t sb) {
-    const auto& ta = a_.slot_triangle(sa);
-    const auto& tb = b_.slot_triangle(sb);
-    const Triangle tri_a{{pose_.apply(a_.vertex(ta[0])), pose_.apply(a_.vertex(ta[1])), pose_.apply(a_.vertex(ta[2]))}};
-    const Triangle tri_b{{b_.vertex(tb[0]), b_.vertex(tb[1]), b_.vertex(tb[2])}};
-    Evaluated e{~sa, sb, {}, Vec3::Zero(), 0.0, 0.0, 0.0};
-    e.radius_bound = triangle_radius_bound(sa);
+    const Triangle tri_a = slot_triangle_at(a_, sa, pose_);
+    const Triangle tri_b = slot_triangle_of(b_, sb);
+    Evaluated e{~sa, sb, {}, Vec3::Zero(), 0.0, slot_radius_bound(a_, sa), 0.0};
     Vec3 center_b;
     double rb;
     triangle_sphere(tri_a, &e.center_a, &e.radius);
@@ -176,15 +173,13 @@ class TocSearch {
     const double next = now_ + step(e.bound.distance - clearance_);
     const float distance = round_down(e.bound.distance);
     if (next < 1.0) {
-      queue_.push_back({next, now_, distance, e.a, e.b});
-      std::push_heap(queue_.begin(), queue_.end(), later);
+      wait({next, now_, distance, e.a, e.b});
       return;
     }
     // Clear of the clearance to the end; evaluated at t = 1 unless it cannot even reach
     // the threshold by then.
     if (now_ + step(e.bound.distance - threshold_) >= 1.0) return;
-    queue_.push_back({1.0, now_, distance, e.a, e.b});
-    std::push_heap(queue_.begin(), queue_.end(), later);
+    wait({1.0, now_, distance, e.a, e.b});
   }
 
   static double node_size(const RssNode& n) { return n.length[0] + n.length[1] + 2.0f * n.radius; }
