@@ -37,7 +37,7 @@ class Traversal {
   bool still_pruned(const FrontNode& entry) {
     if (aging_ == nullptr) return false;
     const double aged = entry.distance - motion_bound_undirected(aging_->velocity, entry.radius_a) * (now_ - entry.time);
-    if (!(aged > result_.distance)) return false;
+    if (!(aged >= result_.distance)) return false;
     FrontNode kept = entry;
     kept.distance = aged;
     kept.time = now_;
@@ -99,7 +99,7 @@ class Traversal {
   void visit(std::int32_t ia, std::int32_t ib, int da, int db, const ClosestPoints& c) {
     const RssNode& na = a_.node(ia);
     const RssNode& nb = b_.node(ib);
-    if (c.distance > result_.distance) {  // nothing below can beat the minimum so far
+    if (c.distance >= result_.distance) {  // nothing below can beat the minimum so far
       push(ia, ib, da, db, c, na.radius_bound);
       return;
     }

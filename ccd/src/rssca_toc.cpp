@@ -31,7 +31,7 @@ RssCaToc::RssCaToc(const Mesh& moving, const Mesh& fixed, const RssCaTocOptions&
 
 std::size_t RssCaToc::memory_bytes() const {
   return moving_->memory_bytes() + queue_.capacity() * sizeof(TimedPair) + stack_.capacity() * sizeof(EvaluatedPair) +
-         (start_front_.capacity() + feature_front_.capacity()) * sizeof(FrontNode);
+         (start_front_.capacity() + unused_front_.capacity()) * sizeof(FrontNode);
 }
 
 }  // namespace ccd

@@ -39,7 +39,7 @@ class TocSearch {
   // kept the clearance before it; false when there is none in [0, 1] (or the search gave up).
   bool run(double start, double* toc, Contact* contact) {
     queue_.clear();
-    queue_.push_back({start, start, 0.0f, 0, 0});
+    queue_.push_back({start, round_down(start), 0.0f, 0, 0});
     QueryStats& stats = result_.stats;
     while (!queue_.empty()) {
       std::pop_heap(queue_.begin(), queue_.end(), later);
@@ -171,15 +171,15 @@ class TocSearch {
       return s;
     };
     const double next = now_ + step(e.bound.distance - clearance_);
-    const float distance = round_down(e.bound.distance);
+    const float evaluated = round_down(now_), distance = round_down(e.bound.distance);
     if (next < 1.0) {
-      wait({next, now_, distance, e.a, e.b});
+      wait({next, evaluated, distance, e.a, e.b});
       return;
     }
     // Clear of the clearance to the end; evaluated at t = 1 unless it cannot even reach
     // the threshold by then.
     if (now_ + step(e.bound.distance - threshold_) >= 1.0) return;
-    wait({1.0, now_, distance, e.a, e.b});
+    wait({1.0, evaluated, distance, e.a, e.b});
   }
 
   static double node_size(const RssNode& n) { return n.length[0] + n.length[1] + 2.0f * n.radius; }
@@ -218,10 +218,15 @@ CcdResult RssCaToc::query(const CcdQuery& query) {
   if (!search.run(start, &toc, &contact)) return result;
   // The pair found is within the threshold; report the closest pair at that time: a
   // distance query from what is left of the search, looking only for pairs closer than the
-  // one found.
-  search.remaining_front(contact.points.distance, start_front_);
-  const DistanceResult closest = distance_query(*moving_, *fixed_, motion.at(toc), start_front_, kFullDepth,
-                                                feature_front_, nullptr, contact.points.distance);
+  // one found (none can be when the pair found touches), keeping no front of its own.
+  DistanceResult closest;
+  if (contact.points.distance > 0.0) {
+    search.remaining_front(contact.points.distance, start_front_);
+    FrontKeeping no_front;
+    no_front.max_entries = 0;
+    closest = distance_query(*moving_, *fixed_, motion.at(toc), start_front_, kFullDepth, unused_front_, nullptr,
+                             contact.points.distance, no_front);
+  }
   result.stats.bv_tests += closest.bv_tests;
   result.stats.tri_tests += closest.tri_tests;
   result.collide = true;

@@ -55,13 +55,14 @@ class RssCaToc final : public CcdMethod {
   const RssBvh& moving_bvh() const { return *moving_; }
 
   // A pair of the traversal tree waiting at its certified time: every triangle pair below
-  // it stays farther apart than the clearance before `time`. `distance` (rounded down) is
-  // the bound it had when last evaluated, at `evaluated`: the contact's features query
-  // ages it to skip the pair. Triangle pairs have a < 0 (slot ~a of the moving model,
-  // slot b of the fixed one).
+  // it stays farther apart than the clearance before `time`. `distance` is the bound it
+  // had when last evaluated, at `evaluated`: the contact's features query ages it to skip
+  // the pair. Both are rounded down to single precision (24 bytes a pair, the heap can
+  // hold tens of thousands): an earlier time ages the bound more, so it stays a bound.
+  // Triangle pairs have a < 0 (slot ~a of the moving model, slot b of the fixed one).
   struct TimedPair {
     double time;
-    double evaluated;
+    float evaluated;
     float distance;
     std::int32_t a, b;
   };
@@ -85,7 +86,9 @@ class RssCaToc final : public CcdMethod {
   // Kept between queries so a warm query allocates nothing.
   std::vector<TimedPair> queue_;  // a binary heap, earliest time on top
   std::vector<EvaluatedPair> stack_;  // pairs looked at within one time
-  FrontList start_front_, feature_front_;  // the closest-features query at the contact time
+  // The closest-features query at the contact time: where it starts, and its stopping
+  // front, which it is told not to keep (always empty).
+  FrontList start_front_, unused_front_;
 };
 
 }  // namespace ccd
