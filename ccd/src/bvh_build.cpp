@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 
 #include "ccd/bvh.h"
 #include "round_up.h"
@@ -54,15 +56,13 @@ class Builder {
 
     const std::int32_t count = end - begin;
     if (count <= options_.max_leaf_triangles) {
-      nodes_[index].first = begin;
-      nodes_[index].count = count;
+      nodes_[index].set_children(begin, count);
       return 0;
     }
     const std::int32_t middle = split(fitted.axes.col(0), begin, end);
     const auto first = static_cast<std::int32_t>(nodes_.size());
     nodes_.resize(nodes_.size() + 2);  // invalidates references into nodes_
-    nodes_[index].first = first;
-    nodes_[index].count = 0;
+    nodes_[index].set_children(first, 0);
     const int left = build(first, begin, middle);
     const int right = build(first + 1, middle, end);
     return 1 + std::max(left, right);
@@ -89,11 +89,11 @@ class Builder {
   // Rounds the fit to single precision, then measures the radius against the volume that
   // RssNode::rss() rebuilds from the rounded values, so that volume holds every point.
   static void store(RssNode& node, const Rss& fitted, const std::vector<Vec3>& points) {
-    const Quat q(fitted.axes);
-    node.orientation[0] = static_cast<float>(q.w());
-    node.orientation[1] = static_cast<float>(q.x());
-    node.orientation[2] = static_cast<float>(q.y());
-    node.orientation[3] = static_cast<float>(q.z());
+    Quat q(fitted.axes);
+    if (q.w() < 0.0) q.coeffs() = -q.coeffs();  // the same rotation, with w >= 0 as axes() recovers it
+    node.orientation[0] = static_cast<float>(q.x());
+    node.orientation[1] = static_cast<float>(q.y());
+    node.orientation[2] = static_cast<float>(q.z());
     const Vec3 center = fitted.center();
     for (int k = 0; k < 3; ++k) node.center[k] = static_cast<float>(center[k]);
     // Lengths rounded up, so rounding only grows the rectangle.
@@ -120,8 +120,27 @@ class Builder {
 
 }  // namespace
 
+void RssNode::set_children(std::int32_t first, std::int32_t count) {
+  if (first < 0 || first > kMaxFirst || count < 0 || count > kMaxCount)
+    throw std::length_error("RssNode: child or slot index beyond the node format");
+  packed_ = static_cast<std::uint32_t>(first) | (static_cast<std::uint32_t>(count) << kFirstBits);
+}
+
+// The rotation of the stored quaternion q = (w, x, y, z), w = sqrt(1 - x^2 - y^2 - z^2)
+// (0 if rounding makes that negative): q is unit only up to rounding, so the matrix is
+// that of q / |q|, which is a rotation whatever the rounding.
 Mat3 RssNode::axes() const {
-  return Quat(orientation[0], orientation[1], orientation[2], orientation[3]).normalized().toRotationMatrix();
+  const double x = orientation[0], y = orientation[1], z = orientation[2];
+  const double w = std::sqrt(std::max(0.0, 1.0 - (x * x + y * y + z * z)));
+  const double s = 2.0 / (w * w + x * x + y * y + z * z);
+  const double xs = x * s, ys = y * s, zs = z * s;
+  const double wx = w * xs, wy = w * ys, wz = w * zs, xx = x * xs, xy = x * ys, xz = x * zs;
+  const double yy = y * ys, yz = y * zs, zz = z * zs;
+  Mat3 m;
+  m << 1.0 - (yy + zz), xy - wz, xz + wy,
+       xy + wz, 1.0 - (xx + zz), yz - wx,
+       xz - wy, yz + wx, 1.0 - (xx + yy);
+  return m;
 }
 
 Rss RssNode::rss() const {
@@ -136,7 +155,11 @@ Rss RssNode::rss() const {
 
 RssBvh::RssBvh(const Mesh& mesh, const BvhOptions& options) {
   validate_mesh(mesh);
-  if (options.max_leaf_triangles < 1) throw std::invalid_argument("BvhOptions: max_leaf_triangles must be >= 1");
+  if (options.max_leaf_triangles < 1 || options.max_leaf_triangles > RssNode::kMaxCount)
+    throw std::invalid_argument("BvhOptions: max_leaf_triangles must be 1 to " + std::to_string(RssNode::kMaxCount));
+  if (mesh.triangles.size() > static_cast<std::size_t>(RssNode::kMaxFirst / 2))
+    throw std::length_error("RssBvh: " + std::to_string(mesh.triangles.size()) + " triangles, more than the " +
+                            std::to_string(RssNode::kMaxFirst / 2) + " the node format holds");
   std::vector<std::int32_t> order(mesh.triangles.size());
   std::iota(order.begin(), order.end(), 0);
   nodes_.reserve(2 * mesh.triangles.size() / options.max_leaf_triangles + 1);

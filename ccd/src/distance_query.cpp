@@ -107,8 +107,8 @@ class Traversal {
     const bool split_b = splittable(nb, db);
     if (!split_a && !split_b) {
       if (stop_depth_ == kFullDepth) {  // two leaves: their triangle pairs are the BVTT's leaves
-        for (std::int32_t sa = na.first; sa < na.first + na.count; ++sa)
-          for (std::int32_t sb = nb.first; sb < nb.first + nb.count; ++sb) triangle_pair(sa, sb);
+        for (std::int32_t sa = na.first(); sa < na.first() + na.count(); ++sa)
+          for (std::int32_t sb = nb.first(); sb < nb.first() + nb.count(); ++sb) triangle_pair(sa, sb);
       } else {  // a pair at the stop depth: its volume distance stands for its geometry
         result_.distance = std::min(result_.distance, c.distance);
         push(ia, ib, da, db, c, na.radius_bound);
@@ -120,12 +120,12 @@ class Traversal {
     int depth[2][2];
     if (split_a && (!split_b || node_size(na) >= node_size(nb))) {
       for (int k = 0; k < 2; ++k) {
-        pair[k][0] = na.first + k, pair[k][1] = ib;
+        pair[k][0] = na.first() + k, pair[k][1] = ib;
         depth[k][0] = da + 1, depth[k][1] = db;
       }
     } else {
       for (int k = 0; k < 2; ++k) {
-        pair[k][0] = ia, pair[k][1] = nb.first + k;
+        pair[k][0] = ia, pair[k][1] = nb.first() + k;
         depth[k][0] = da, depth[k][1] = db + 1;
       }
     }

@@ -21,25 +21,32 @@ ClosestPoints node_pair_bound(const RssNode& na, const RssNode& nb, const Pose& 
   // RssNode::rss() does, so the stored radius holds.
   const Mat3 axes_a = a_to_b.rotation * na.axes();
   const Mat3 axes_b = nb.axes();
-  // Reach of a volume from its centre along unit axis n.
-  auto reach = [](const Mat3& axes, const RssNode& node, const Vec3& n) {
-    return 0.5 * (double(node.length[0]) * std::abs(n.dot(axes.col(0))) +
-                  double(node.length[1]) * std::abs(n.dot(axes.col(1)))) +
-           double(node.radius);
-  };
-  const Vec3 axes[6] = {axes_a.col(2), axes_b.col(2), axes_a.col(0), axes_a.col(1), axes_b.col(0), axes_b.col(1)};
+  // The separating-axis test of two oriented boxes, for rectangles swept by spheres: along
+  // a unit axis n a volume reaches half its rectangle's extent along n plus its radius from
+  // its centre; along its own axes that is its half length (0 along its normal).
+  // cross(i, j) = |e_i(a) . e_j(b)| gives the extent along the other volume's axes.
+  const Mat3 cross = (axes_a.transpose() * axes_b).cwiseAbs();
+  const Vec3 along_a = axes_a.transpose() * between;
+  const Vec3 along_b = axes_b.transpose() * between;
+  const double half_a[3] = {0.5 * na.length[0], 0.5 * na.length[1], 0.0};
+  const double half_b[3] = {0.5 * nb.length[0], 0.5 * nb.length[1], 0.0};
   double best_gap = -INFINITY;
   Vec3 best_axis = Vec3::Zero();
   double best_reach = 0.0;
-  for (const Vec3& n : axes) {
-    const double along = n.dot(between);
-    const double reach_a = reach(axes_a, na, n);
-    const double gap = std::abs(along) - reach_a - reach(axes_b, nb, n);
+  auto consider = [&](double along, double reach_a, double reach_b, const Vec3& n) {
+    const double gap = std::abs(along) - reach_a - reach_b;
     if (gap > best_gap) {
       best_gap = gap;
       best_axis = along > 0.0 ? n : Vec3(-n);
       best_reach = reach_a;
     }
+  };
+  // The normals first (the usual separating axis of two flat volumes), then the edges.
+  for (const int k : {2, 0, 1}) {
+    consider(along_a[k], half_a[k] + na.radius, half_b[0] * cross(k, 0) + half_b[1] * cross(k, 1) + nb.radius,
+             axes_a.col(k));
+    consider(along_b[k], half_a[0] * cross(0, k) + half_a[1] * cross(1, k) + na.radius, half_b[k] + nb.radius,
+             axes_b.col(k));
   }
   if (!exact || best_gap > cutoff) {
     if (best_gap <= 0.0) return {0.0, ca, ca};  // overlapping slabs: no bound, no direction

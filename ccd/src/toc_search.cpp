@@ -95,8 +95,10 @@ class TocSearch {
   }
 
  private:
-  // Puts a pair to wait in the heap.
+  // Puts a pair to wait in the heap, grown by half its size when full (not doubled: the
+  // heap is the search's memory, and a query's peak is what it holds).
   void wait(const TimedPair& p) {
+    if (queue_.size() == queue_.capacity()) queue_.reserve(std::max<std::size_t>(64, queue_.size() + queue_.size() / 2));
     queue_.push_back(p);
     std::push_heap(queue_.begin(), queue_.end(), later);
   }
@@ -143,14 +145,14 @@ class TocSearch {
     const RssNode& na = a_.node(ia);
     const RssNode& nb = b_.node(ib);
     if (na.is_leaf() && nb.is_leaf()) {  // the BVTT's leaves: one triangle pair each
-      for (std::int32_t sa = na.first; sa < na.first + na.count; ++sa)
-        for (std::int32_t sb = nb.first; sb < nb.first + nb.count; ++sb) stack_.push_back(triangle_pair(sa, sb));
+      for (std::int32_t sa = na.first(); sa < na.first() + na.count(); ++sa)
+        for (std::int32_t sb = nb.first(); sb < nb.first() + nb.count(); ++sb) stack_.push_back(triangle_pair(sa, sb));
       return;
     }
     // Split the larger volume (as PQP).
     const bool split_a = !na.is_leaf() && (nb.is_leaf() || node_size(na) >= node_size(nb));
-    Evaluated first = split_a ? node_pair(na.first, ib) : node_pair(ia, nb.first);
-    Evaluated second = split_a ? node_pair(na.first + 1, ib) : node_pair(ia, nb.first + 1);
+    Evaluated first = split_a ? node_pair(na.first(), ib) : node_pair(ia, nb.first());
+    Evaluated second = split_a ? node_pair(na.first() + 1, ib) : node_pair(ia, nb.first() + 1);
     if (first.bound.distance < second.bound.distance) std::swap(first, second);
     stack_.push_back(first);
     stack_.push_back(second);

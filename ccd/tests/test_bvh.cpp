@@ -43,14 +43,14 @@ TreeWalk walk(const RssBvh& bvh) {
     w.max_depth = std::max(w.max_depth, d);
     const ccd::RssNode& node = bvh.node(i);
     if (node.is_leaf()) {
-      for (std::int32_t s = node.first; s < node.first + node.count; ++s) w.slots[i].push_back(s);
+      for (std::int32_t s = node.first(); s < node.first() + node.count(); ++s) w.slots[i].push_back(s);
       return;
     }
-    ASSERT_EQ(node.count, 0);
-    visit(node.first, d + 1);
-    visit(node.first + 1, d + 1);
+    ASSERT_EQ(node.count(), 0);
+    visit(node.first(), d + 1);
+    visit(node.first() + 1, d + 1);
     for (int c = 0; c < 2; ++c)
-      w.slots[i].insert(w.slots[i].end(), w.slots[node.first + c].begin(), w.slots[node.first + c].end());
+      w.slots[i].insert(w.slots[i].end(), w.slots[node.first() + c].begin(), w.slots[node.first() + c].end());
   };
   visit(0, 0);
   return w;
@@ -69,8 +69,8 @@ void expect_valid_hierarchy(const Mesh& mesh, const ccd::BvhOptions& options) {
     EXPECT_EQ(w.visits[i], 1) << "node " << i;
     const ccd::RssNode& node = bvh.node(static_cast<std::int32_t>(i));
     if (!node.is_leaf()) continue;
-    EXPECT_LE(node.count, options.max_leaf_triangles) << "leaf " << i;
-    for (std::int32_t s = node.first; s < node.first + node.count; ++s) {
+    EXPECT_LE(node.count(), options.max_leaf_triangles) << "leaf " << i;
+    for (std::int32_t s = node.first(); s < node.first() + node.count(); ++s) {
       ASSERT_GE(s, 0);
       ASSERT_LT(s, n);
       ++in_leaf[static_cast<std::size_t>(s)];

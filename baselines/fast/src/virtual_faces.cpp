@@ -159,11 +159,11 @@ bool SurfaceCrossing::crosses(const VertexTriple& face, const std::vector<std::i
     const Vec3 node_centre(node.center[0], node.center[1], node.center[2]);
     if ((node_centre - centre).norm() > node.sphere_radius() + radius + tolerance_) continue;
     if (!node.is_leaf()) {
-      stack_.push_back(node.first);
-      stack_.push_back(node.first + 1);
+      stack_.push_back(node.first());
+      stack_.push_back(node.first() + 1);
       continue;
     }
-    for (std::int32_t s = node.first; s < node.first + node.count; ++s) {
+    for (std::int32_t s = node.first(); s < node.first() + node.count(); ++s) {
       const std::int32_t t = bvh_.slot_triangle_id(s);
       if (t == candidate || patch_of_triangle[t] == patch) continue;
       if (triangles_cross(mesh_, face, t, tolerance_)) return true;

@@ -12,22 +12,28 @@
 namespace ccd {
 
 struct BvhOptions {
-  int max_leaf_triangles = 2;  // a node with at most this many triangles is a leaf
+  int max_leaf_triangles = 2;  // a node with at most this many triangles is a leaf (1 to RssNode::kMaxCount)
 };
 
-// One node, stored in single precision (52 bytes) to keep the hierarchy compact. The
+// One node, stored in single precision (44 bytes) to keep the hierarchy compact. The
 // radius is fitted after rounding, against the volume rss() rebuilds, so the volume the
 // queries use holds the node's triangles exactly.
 struct RssNode {
-  float orientation[4];  // unit quaternion (w, x, y, z) whose matrix has columns e0, e1, normal
-  float center[3];       // centre of the rectangle
+  // x, y, z of the unit quaternion, w >= 0 recovered, whose matrix has columns e0, e1, normal.
+  float orientation[3];
+  float center[3];  // centre of the rectangle
   float length[2];
   float radius;
   float radius_bound;  // max |x| over the node's vertices, x from the model origin (thesis eq. 3.4)
-  std::int32_t first;  // internal: first child (the second is first + 1); leaf: first triangle slot
-  std::int32_t count;  // 0 for an internal node; for a leaf, its number of triangles
 
-  bool is_leaf() const { return count > 0; }
+  // Internal: the first child (the second is first() + 1); leaf: the first triangle slot.
+  std::int32_t first() const { return static_cast<std::int32_t>(packed_ & kFirstMask); }
+  // 0 for an internal node; for a leaf, its number of triangles.
+  std::int32_t count() const { return static_cast<std::int32_t>(packed_ >> kFirstBits); }
+  bool is_leaf() const { return count() > 0; }
+  // Throws std::length_error beyond kMaxFirst or kMaxCount.
+  void set_children(std::int32_t first, std::int32_t count);
+
   Rss rss() const;
   // rss().axes alone: columns e0, e1, normal.
   Mat3 axes() const;
@@ -35,6 +41,14 @@ struct RssNode {
   double sphere_radius() const {
     return 0.5 * std::sqrt(double(length[0]) * length[0] + double(length[1]) * length[1]) + radius;
   }
+
+  static constexpr int kFirstBits = 25;
+  static constexpr std::int32_t kMaxFirst = (std::int32_t{1} << kFirstBits) - 1;  // ~16M triangles a model
+  static constexpr std::int32_t kMaxCount = 127;
+
+ private:
+  static constexpr std::uint32_t kFirstMask = (std::uint32_t{1} << kFirstBits) - 1;
+  std::uint32_t packed_ = 0;  // first (low 25 bits), count (high 7 bits)
 };
 
 class RssBvh {
