@@ -29,22 +29,33 @@ double sphere_reach_time(const Vec3& start_offset, const Vec3& velocity, double 
   return 2.0 * c / (-b + std::sqrt(discriminant));
 }
 
-double step_directional(const RelativeVelocity& velocity, const Vec3& normal, double radius_bound, double room) {
-  const double rate = motion_bound_directional(velocity, normal, radius_bound);
-  return rate > 0.0 ? room / rate : std::numeric_limits<double>::infinity();
+ApproachBound ApproachBound::undirected(const RelativeVelocity& velocity, double radius_bound) {
+  return ApproachBound(motion_bound_undirected(velocity, radius_bound));
 }
 
-double step_about_center(const RelativeVelocity& velocity, const Vec3& normal, const Vec3& center_offset,
-                         double radius, double room) {
+ApproachBound::ApproachBound(const RelativeVelocity& velocity, const Vec3& normal, double radius_bound)
+    : rate_(motion_bound_directional(velocity, normal, radius_bound)) {}
+
+ApproachBound::ApproachBound(const RelativeVelocity& velocity, const Vec3& normal, double radius_bound,
+                             const Vec3& center_offset, double radius)
+    : about_center_(true) {
+  const double turn = normal.cross(velocity.angular).norm();
+  rate_ = velocity.linear.dot(normal) + turn * radius_bound;  // eq. 3.4, as motion_bound_directional
   // A point x = c + u, |u| <= radius, moves at v + w x c(s) + w x u(s); along n that is at
   // most n.(v + w x c(s)) + |n x w| radius, and n.(w x c(s)) changes at the rate
   // n.(w x (w x c(s))), at most |w|^2 |c| in size (c turns about the origin at |w|).
-  const double alpha = normal.dot(velocity.linear + velocity.angular.cross(center_offset)) +
-                       normal.cross(velocity.angular).norm() * radius;
-  const double beta = 0.5 * velocity.angular.squaredNorm() * center_offset.norm();
-  if (beta == 0.0) return alpha > 0.0 ? room / alpha : std::numeric_limits<double>::infinity();
-  // alpha s + beta s^2 = room, the positive root in the form that does not cancel.
-  return 2.0 * room / (alpha + std::sqrt(alpha * alpha + 4.0 * beta * room));
+  alpha_ = normal.dot(velocity.linear + velocity.angular.cross(center_offset)) + turn * radius;
+  beta_ = 0.5 * velocity.angular.squaredNorm() * center_offset.norm();
+}
+
+double ApproachBound::step(double room) const {
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  const double directional = rate_ > 0.0 ? room / rate_ : kNever;
+  if (!about_center_) return directional;
+  // alpha s + beta s^2 = room: the positive root, in the form that does not cancel.
+  const double centered = beta_ == 0.0 ? (alpha_ > 0.0 ? room / alpha_ : kNever)
+                                       : 2.0 * room / (alpha_ + std::sqrt(alpha_ * alpha_ + 4.0 * beta_ * room));
+  return std::max(directional, centered);
 }
 
 double front_entry_step(const FrontNode& n, const StepRule& rule) {
@@ -55,32 +66,6 @@ double front_entry_step(const FrontNode& n, const StepRule& rule) {
                            ? motion_bound_directional(rule.velocity, n.normal, n.radius_a)
                            : motion_bound_undirected(rule.velocity, n.radius_a);
   return bound > 0.0 ? room / bound : std::numeric_limits<double>::infinity();
-}
-
-double advancement_directional(const FrontList& front, const RelativeVelocity& velocity, double clearance) {
-  const StepRule rule{true, velocity, clearance};
-  double step = std::numeric_limits<double>::infinity();
-  for (const FrontNode& n : front) step = std::min(step, front_entry_step(n, rule));
-  return step;
-}
-
-double advancement_effective_radius(const FrontList& front, const RelativeVelocity& velocity, double clearance,
-                                    double* effective_radius) {
-  const StepRule rule{false, velocity, clearance};
-  double step = std::numeric_limits<double>::infinity();
-  double least = std::numeric_limits<double>::infinity();
-  for (const FrontNode& n : front) {
-    least = std::min(least, n.distance);
-    step = std::min(step, front_entry_step(n, rule));
-  }
-  if (step == 0.0) return 0.0;
-  if (effective_radius != nullptr) {
-    const double w = velocity.angular.norm();
-    *effective_radius = (w > 0.0 && std::isfinite(step))
-                            ? std::max(0.0, ((least - clearance) / step - velocity.linear.norm()) / w)
-                            : 0.0;
-  }
-  return step;
 }
 
 }  // namespace ccd

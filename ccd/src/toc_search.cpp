@@ -162,17 +162,11 @@ class TocSearch {
   void advance(const Evaluated& e) {
     if (now_ >= 1.0) return;  // t = 1 evaluated: farther than the threshold at the end
     const Vec3 n = (e.bound.point_b - e.bound.point_a) / e.bound.distance;
-    const Vec3 center_offset = e.center_a - pose_.translation;
-    auto step = [&](double room) {
-      if (!options_.directional) {
-        const double rate = motion_bound_undirected(velocity_, e.radius_bound);
-        return rate > 0.0 ? room / rate : kNever;
-      }
-      double s = step_directional(velocity_, n, e.radius_bound, room);
-      if (options_.center_bound) s = std::max(s, step_about_center(velocity_, n, center_offset, e.radius, room));
-      return s;
-    };
-    const double next = now_ + step(e.bound.distance - clearance_);
+    const ApproachBound approach =
+        !options_.directional  ? ApproachBound::undirected(velocity_, e.radius_bound)
+        : options_.center_bound ? ApproachBound(velocity_, n, e.radius_bound, e.center_a - pose_.translation, e.radius)
+                                : ApproachBound(velocity_, n, e.radius_bound);
+    const double next = now_ + approach.step(e.bound.distance - clearance_);
     const float evaluated = round_down(now_), distance = round_down(e.bound.distance);
     if (next < 1.0) {
       wait({next, evaluated, distance, e.a, e.b});
@@ -180,7 +174,7 @@ class TocSearch {
     }
     // Clear of the clearance to the end; evaluated at t = 1 unless it cannot even reach
     // the threshold by then.
-    if (now_ + step(e.bound.distance - threshold_) >= 1.0) return;
+    if (now_ + approach.step(e.bound.distance - threshold_) >= 1.0) return;
     wait({1.0, evaluated, distance, e.a, e.b});
   }
 

@@ -113,6 +113,34 @@ TEST(MotionBound, DirectionalBoundHoldsForSampledPoints) {
   }
 }
 
+TEST(MotionBound, ApproachBoundAboutACentreHolds) {
+  // RSS-CA-ToC's step: a point within `radius` of a centre c (itself within the model
+  // radius of the origin) gains at most `room` along n over step(room), by either bound.
+  std::mt19937 rng(14);
+  for (int i = 0; i < 200; ++i) {
+    const LinearMotion m = random_motion(rng);
+    const double t = uniform(rng, 0.0, 1.0);
+    const double radius = uniform(rng, 0.0, 10.0);
+    const Vec3 c = random_point_within(rng, uniform(rng, 0.0, 70.0));  // model coordinates
+    const double radius_bound = c.norm() + radius;
+    const Vec3 n = random_unit_vector(rng);
+    const Vec3 c_now = m.at(t).apply(c);
+    const ccd::ApproachBound about_center(velocity_of(m), n, radius_bound, c_now - m.at(t).translation, radius);
+    const ccd::ApproachBound directional(velocity_of(m), n, radius_bound);
+    for (int j = 0; j < 10; ++j) {
+      const double room = uniform(rng, 0.0, 20.0) * (j % 3 == 0 ? 1e-3 : 1.0);
+      const double step = about_center.step(room);
+      EXPECT_GE(step, directional.step(room)) << "the larger of the two safe steps";
+      for (int k = 0; k < 20; ++k) {
+        const Vec3 x = c + random_point_within(rng, radius);
+        const double s = std::min(1.0 - t, step) * uniform(rng, 0.0, 1.0);
+        const double gain = n.dot(m.at(t + s).apply(x) - m.at(t).apply(x));
+        ASSERT_LE(gain, room + 1e-9) << describe(m) << " t=" << t << " s=" << s << " step=" << step;
+      }
+    }
+  }
+}
+
 TEST(MotionBound, BoundsHoldInTheFixedModelFrame) {
   // The stages bound the relative motion: the moving model seen from a rotated fixed model.
   std::mt19937 rng(13);
@@ -174,20 +202,20 @@ TEST(Advancement, StepsKeepTheClearance) {
           ccd::distance_query(moving_bvh, fixed_bvh, m.at(t), ccd::root_front(moving_bvh), level, front);
       if (result.distance <= clearance) continue;
       SCOPED_TRACE("level " + std::to_string(level));
-      const double directional = ccd::advancement_directional(front, v, clearance);
+      // RSS-CA's steps: the least over the front of each entry's own step (stage 2 and 3).
+      auto least_step = [&](bool directional) {
+        const ccd::StepRule rule{directional, v, clearance};
+        double step = INFINITY;
+        for (const ccd::FrontNode& f : front) step = std::min(step, ccd::front_entry_step(f, rule));
+        return step;
+      };
+      const double directional = least_step(true);
       expect_step_keeps_clearance(exact, m, t, directional, clearance);
-      double radius = -1.0;
-      const double undirected = ccd::advancement_effective_radius(front, v, clearance, &radius);
+      const double undirected = least_step(false);
       expect_step_keeps_clearance(exact, m, t, undirected, clearance);
       double least = INFINITY;
       for (const ccd::FrontNode& f : front) least = std::min(least, f.distance);
       EXPECT_EQ(least, result.distance) << "the front's least bound is the query's distance";
-      // The effective radius reproduces the step through eq. 3.5 with the least distance.
-      if (std::isfinite(undirected) && v.angular.norm() > 0.0 && radius > 0.0) {
-        EXPECT_NEAR((least - clearance) / (v.linear.norm() + radius * v.angular.norm()), undirected,
-                    1e-9 * undirected);
-        EXPECT_LE(radius, moving_bvh.origin_sphere_radius() * (1 + 1e-9));
-      }
       // The whole-model bound (eq. 3.5 with the model's radius) never gives a larger step.
       const double whole = (least - clearance) / ccd::motion_bound_undirected(v, moving_bvh.origin_sphere_radius());
       EXPECT_GE(undirected, whole * (1 - 1e-12));

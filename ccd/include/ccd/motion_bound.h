@@ -26,20 +26,32 @@ double motion_bound_undirected(const RelativeVelocity& velocity, double radius_b
 // starts within reach, infinity when it never comes.
 double sphere_reach_time(const Vec3& start_offset, const Vec3& velocity, double reach);
 
-// How long a pair separated by a slab of width `room` + clearance, normal `normal`, keeps
-// the clearance, from eq. 3.4 with the moving side within `radius_bound` of the model
-// origin: room / (v.n + |n x w| radius_bound); infinity when that rate is <= 0.
-double step_directional(const RelativeVelocity& velocity, const Vec3& normal, double radius_bound, double room);
+// How fast the moving side of a pair can close in along its slab normal n, for a step of
+// any room (RSS-CA-ToC's steps: a pair separated by a slab of width room + clearance keeps
+// the clearance for step(room)). Two bounds, each safe, the larger step taken:
+// - eq. 3.4 with the moving side within `radius_bound` of the model origin: a gain of at
+//   most rate s over a time s, rate = v.n + |n x w| radius_bound;
+// - about the moving side's own centre (`center_offset` from the model origin, fixed
+//   frame, at the step's start; the side within `radius` of it): at most alpha s + beta s^2,
+//   alpha = n.(v + w x c) + |n x w| radius, beta = |w|^2 |c| / 2 (ccd/README.md, "The
+//   bound about a centre"). Never larger than eq. 3.4's rate at s = 0, but free of the
+//   model radius: a small side far from the origin that slides along n gets a long step.
+// (With no normal to go by, eq. 3.5's speed bound: undirected().)
+class ApproachBound {
+ public:
+  static ApproachBound undirected(const RelativeVelocity& velocity, double radius_bound);
+  ApproachBound(const RelativeVelocity& velocity, const Vec3& normal, double radius_bound);
+  ApproachBound(const RelativeVelocity& velocity, const Vec3& normal, double radius_bound, const Vec3& center_offset,
+                double radius);
+  // The time the gain takes to reach `room`; infinity when the side cannot close in.
+  double step(double room) const;
 
-// The same from the moving side's own centre: the side lies within `radius` of a point
-// `center_offset` from the model origin (fixed frame, at the step's start). Along n a
-// point gains at most alpha s + beta s^2 over a time s, alpha = n.(v + w x c) + |n x w|
-// radius, beta = |w|^2 |c| / 2 (ccd/README.md, "The bound about a centre"); the step is
-// the first s where that reaches `room`. Never larger than eq. 3.4's rate at s = 0,
-// but free of the model radius: a small side far from the origin that slides along n
-// gets a long step.
-double step_about_center(const RelativeVelocity& velocity, const Vec3& normal, const Vec3& center_offset,
-                         double radius, double room);
+ private:
+  explicit ApproachBound(double rate) : rate_(rate) {}
+  double rate_;
+  bool about_center_ = false;
+  double alpha_ = 0.0, beta_ = 0.0;
+};
 
 // How a front entry bounds its CA step: eq. 3.4 with its slab normal (stage 2, and stage 3
 // with the directional bound) or eq. 3.5 with its own radius (the maximum effective
@@ -53,16 +65,5 @@ struct StepRule {
 // One entry's step by `rule`: 0 when it is within the clearance already, infinity when it
 // cannot close in.
 double front_entry_step(const FrontNode& entry, const StepRule& rule);
-
-// Largest time step after which every front entry is still at least `clearance` apart,
-// each entry bounded by eq. 3.4 with its own slab normal and radius (stage 2, and stage 3
-// with the directional bound). Infinity when no entry can close in.
-double advancement_directional(const FrontList& front, const RelativeVelocity& velocity, double clearance);
-
-// The same with the undirected bound of each entry's own radius (stage 3 with the maximum
-// effective radius, thesis 3.5.2). `effective_radius`, when given, receives the radius r
-// for which eq. 3.5 with the front's least distance gives the same step.
-double advancement_effective_radius(const FrontList& front, const RelativeVelocity& velocity, double clearance,
-                                    double* effective_radius = nullptr);
 
 }  // namespace ccd
