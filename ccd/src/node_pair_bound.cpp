@@ -57,6 +57,27 @@ ClosestPoints node_pair_bound(const RssNode& na, const RssNode& nb, const Pose& 
   return rss_distance(a, b);
 }
 
+ClosestPoints triangle_plane_bound(const Triangle& tri_a, const Triangle& tri_b, const Vec3& center_a) {
+  double best_gap = -INFINITY, best_reach = 0.0;
+  Vec3 best_axis = Vec3::Zero();
+  for (const Triangle* t : {&tri_a, &tri_b}) {
+    const Vec3 normal = (t->v[1] - t->v[0]).cross(t->v[2] - t->v[0]);
+    const double area2 = normal.norm();
+    if (!(area2 > 0.0)) continue;  // no area, no plane
+    const Vec3 n = normal / area2;
+    double min_a = INFINITY, max_a = -INFINITY, min_b = INFINITY, max_b = -INFINITY;
+    for (int k = 0; k < 3; ++k) {
+      const double pa = n.dot(tri_a.v[k] - center_a), pb = n.dot(tri_b.v[k] - center_a);
+      min_a = std::min(min_a, pa), max_a = std::max(max_a, pa);
+      min_b = std::min(min_b, pb), max_b = std::max(max_b, pb);
+    }
+    if (min_b - max_a > best_gap) best_gap = min_b - max_a, best_axis = n, best_reach = max_a;
+    if (min_a - max_b > best_gap) best_gap = min_a - max_b, best_axis = -n, best_reach = -min_a;
+  }
+  if (!(best_gap > 0.0)) return {0.0, center_a, center_a};
+  return slab_bound(center_a, best_axis, best_gap, best_reach);
+}
+
 void triangle_sphere(const Triangle& t, Vec3* center, double* radius) {
   *center = (t.v[0] + t.v[1] + t.v[2]) / 3.0;
   *radius = std::sqrt(std::max({(t.v[0] - *center).squaredNorm(), (t.v[1] - *center).squaredNorm(),

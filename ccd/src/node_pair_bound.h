@@ -47,6 +47,12 @@ inline double slot_radius_bound(const RssBvh& bvh, std::int32_t slot) {
       {bvh.vertex(t[0]).squaredNorm(), bvh.vertex(t[1]).squaredNorm(), bvh.vertex(t[2]).squaredNorm()}));
 }
 
+// The better of the two triangles' planes as separating axes: along a unit normal n the
+// pair is at least min over one side of n.x minus max over the other apart. A slab
+// bound from `center_a` (a point of tri_a's plane); distance <= 0 when neither plane
+// separates (or both triangles have no area).
+ClosestPoints triangle_plane_bound(const Triangle& tri_a, const Triangle& tri_b, const Vec3& center_a);
+
 // Centroid and the farthest vertex from it: a sphere that holds the triangle.
 void triangle_sphere(const Triangle& t, Vec3* center, double* radius);
 

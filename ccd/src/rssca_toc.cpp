@@ -15,6 +15,7 @@ RssCaTocOptions rssca_toc_options(const MethodSettings& settings) {
     else if (key == "directional") o.directional = setting_switch(m, key, value);
     else if (key == "center_bound") o.center_bound = setting_switch(m, key, value);
     else if (key == "exact_rss") o.exact_rss = setting_switch(m, key, value);
+    else if (key == "plane_bound") o.plane_bound = setting_switch(m, key, value);
     else if (key == "split_ratio") o.split_ratio = setting_number(m, key, value, 0.0, 1e3);
     else if (key == "contact_margin") o.contact_margin = setting_number(m, key, value, 0.0, 0.999);
     else if (key == "max_evaluations") o.max_evaluations = static_cast<std::int64_t>(setting_number(m, key, value, 1.0, 1e12));

@@ -117,7 +117,8 @@ class TocSearch {
     return e;
   }
 
-  // Close, a triangle pair's bound is its exact distance; far, its spheres'.
+  // Far, a triangle pair's bound is its spheres'; close, its planes' when they keep it
+  // farther than the split distance; else its exact distance.
   Evaluated triangle_pair(std::int32_t sa, std::int32_t sb) {
     const Triangle tri_a = slot_triangle_at(a_, sa, pose_);
     const Triangle tri_b = slot_triangle_of(b_, sb);
@@ -133,6 +134,11 @@ class TocSearch {
       e.bound = slab_bound(e.center_a, between / length, length - e.radius - rb, e.radius);
       e.split_distance = far;
       return e;
+    }
+    e.split_distance = far;
+    if (options_.plane_bound) {
+      e.bound = triangle_plane_bound(tri_a, tri_b, e.center_a);
+      if (e.bound.distance > far) return e;
     }
     ++result_.stats.tri_tests;
     e.bound = triangle_distance(tri_a, tri_b);

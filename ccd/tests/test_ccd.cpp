@@ -432,6 +432,9 @@ std::vector<MethodUnderTest> technique_variants() {
   t = {};
   t.exact_rss = !t.exact_rss;
   v.push_back(rssca_toc_with("toc_exact_rss_switched", t));
+  t = {};
+  t.plane_bound = false;
+  v.push_back(rssca_toc_with("toc_no_plane_bound", t));
   for (double ratio : {0.0, 0.03, 1.0, 4.0}) {
     t = {};
     t.split_ratio = ratio;
@@ -448,7 +451,7 @@ std::vector<MethodUnderTest> technique_variants() {
   t.bvh.max_leaf_triangles = 1;
   v.push_back(rssca_toc_with("toc_leaf_size_1", t));
   t = {};
-  t.sphere_stage = t.directional = t.center_bound = t.exact_rss = false;
+  t.sphere_stage = t.directional = t.center_bound = t.exact_rss = t.plane_bound = false;
   v.push_back(rssca_toc_with("toc_everything_off", t));
   return v;
 }
@@ -785,6 +788,7 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
                                                     {"directional", "0"},
                                                     {"center_bound", "false"},
                                                     {"exact_rss", "on"},
+                                                    {"plane_bound", "off"},
                                                     {"split_ratio", "0.5"},
                                                     {"contact_margin", "0.99"},
                                                     {"leaf_size", "4"},
@@ -793,6 +797,7 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
   EXPECT_FALSE(o.directional);
   EXPECT_FALSE(o.center_bound);
   EXPECT_TRUE(o.exact_rss);
+  EXPECT_FALSE(o.plane_bound);
   EXPECT_EQ(o.split_ratio, 0.5);
   EXPECT_EQ(o.contact_margin, 0.99);
   EXPECT_EQ(o.bvh.max_leaf_triangles, 4);

@@ -9,6 +9,7 @@
 #include "ccd/segment_distance.h"
 #include "ccd/triangle_distance.h"
 #include "test_support.h"
+#include "../src/node_pair_bound.h"  // internal: the slab bounds of the searches
 
 using namespace ccd_test;
 using ccd::ClosestPoints;
@@ -165,6 +166,33 @@ TEST(TriangleDistance, RandomTrianglesMatchSampling) {
     expect_triangle_distance_matches_sampling(a, b);
   }
   EXPECT_GT(intersecting, 5) << "the random cases should include intersecting pairs";
+}
+
+TEST(TrianglePlaneBound, IsASlabBelowTheExactDistance) {
+  // RSS-CA-ToC's cheap bound for a close triangle pair: never above the exact distance,
+  // and a true slab: every vertex of a on its near side, every vertex of b beyond it.
+  std::mt19937 rng(202);
+  int separated = 0, tight = 0;
+  for (int i = 0; i < 400; ++i) {
+    SCOPED_TRACE("case " + std::to_string(i));
+    const Triangle a = random_triangle(rng, Vec3::Zero(), 2.0);
+    const Triangle b = i % 4 == 0 ? moved(a, Pose{Mat3::Identity(), random_vector(rng, uniform(rng, 0.0, 3.0))})
+                                  : random_triangle(rng, random_vector(rng, uniform(rng, 0.0, 4.0)), 2.0);
+    const Vec3 center = (a.v[0] + a.v[1] + a.v[2]) / 3.0;
+    const ccd::ClosestPoints bound = ccd::triangle_plane_bound(a, b, center);
+    const double exact = ccd::triangle_distance(a, b).distance;
+    ASSERT_LE(bound.distance, exact + 1e-12);
+    if (bound.distance <= 0.0) continue;
+    ++separated;
+    if (bound.distance > exact - 1e-9) ++tight;
+    const Vec3 n = (bound.point_b - bound.point_a) / bound.distance;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_LE(n.dot(a.v[k] - bound.point_a), 1e-12);
+      EXPECT_GE(n.dot(b.v[k] - bound.point_b), -1e-12);
+    }
+  }
+  EXPECT_GT(separated, 100);
+  EXPECT_GT(tight, 20) << "parallel copies are separated by their planes exactly";
 }
 
 TEST(TriangleDistance, ParallelTrianglesAtKnownGap) {
