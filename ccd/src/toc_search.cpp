@@ -19,8 +19,10 @@ constexpr double kNever = std::numeric_limits<double>::infinity();
 using TimedPair = RssCaToc::TimedPair;
 using Evaluated = RssCaToc::EvaluatedPair;
 
-// The earliest time on top of the heap.
-bool later(const TimedPair& p, const TimedPair& q) { return p.time > q.time; }
+// The earliest time on top of the heap (a function object, so the heap's code inlines it).
+struct Later {
+  bool operator()(const TimedPair& p, const TimedPair& q) const { return p.time > q.time; }
+};
 
 class TocSearch {
  public:
@@ -42,7 +44,7 @@ class TocSearch {
     queue_.push_back({start, round_down(start), 0.0f, 0, 0});
     QueryStats& stats = result_.stats;
     while (!queue_.empty()) {
-      std::pop_heap(queue_.begin(), queue_.end(), later);
+      std::pop_heap(queue_.begin(), queue_.end(), Later{});
       const TimedPair next = queue_.back();
       queue_.pop_back();
       ++stats.iterations[2];
@@ -100,7 +102,7 @@ class TocSearch {
   void wait(const TimedPair& p) {
     if (queue_.size() == queue_.capacity()) queue_.reserve(std::max<std::size_t>(64, queue_.size() + queue_.size() / 2));
     queue_.push_back(p);
-    std::push_heap(queue_.begin(), queue_.end(), later);
+    std::push_heap(queue_.begin(), queue_.end(), Later{});
   }
 
   Evaluated evaluate(std::int32_t a, std::int32_t b) {
