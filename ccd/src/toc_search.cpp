@@ -148,13 +148,14 @@ class TocSearch {
     return e;
   }
 
-  // Evaluates a close pair's children now and stacks them, the nearer on top.
+  // Evaluates a close pair's children now: the far ones advanced at once, the close ones
+  // stacked, the nearer on top.
   void split(std::int32_t ia, std::int32_t ib) {
     const RssNode& na = a_.node(ia);
     const RssNode& nb = b_.node(ib);
     if (na.is_leaf() && nb.is_leaf()) {  // the BVTT's leaves: one triangle pair each
       for (std::int32_t sa = na.first(); sa < na.first() + na.count(); ++sa)
-        for (std::int32_t sb = nb.first(); sb < nb.first() + nb.count(); ++sb) stack_.push_back(triangle_pair(sa, sb));
+        for (std::int32_t sb = nb.first(); sb < nb.first() + nb.count(); ++sb) look_at(triangle_pair(sa, sb));
       return;
     }
     // Split the larger volume (as PQP).
@@ -162,8 +163,13 @@ class TocSearch {
     Evaluated first = split_a ? node_pair(na.first(), ib) : node_pair(ia, nb.first());
     Evaluated second = split_a ? node_pair(na.first() + 1, ib) : node_pair(ia, nb.first() + 1);
     if (first.bound.distance < second.bound.distance) std::swap(first, second);
-    stack_.push_back(first);
-    stack_.push_back(second);
+    look_at(first);
+    look_at(second);
+  }
+
+  void look_at(const Evaluated& e) {
+    if (e.bound.distance > e.split_distance) advance(e);
+    else stack_.push_back(e);
   }
 
   // Queues a pair farther apart than the threshold at the end of its conservative step.
