@@ -48,6 +48,9 @@ RUN_WITH ?= serial
 PARALLEL_ARGS ?=
 # RUN_WITH=parallel on one machine: timed cells at once, each pinned to a core of its own.
 TIMED_JOBS ?= 1
+# Untimed work at once (the FAST-like's decomposition, references, drop simulations): serial,
+# a number of cores; parallel, GNU parallel's -j per machine.
+UNTIMED_JOBS ?= $(JOBS)
 # Scaling runs every method of the registry but these: FCL's public path (seconds a query at
 # 1M triangles), and the FAST-like, whose virtual-face
 # decomposition of the larger sizes takes longer than the whole run (README.md, "Run time").
@@ -133,7 +136,7 @@ cells: build
 run-cells:
 	$(PROVENANCE)
 	$(PYTHON) experiments/runners/run_cells.py $(RESULTS_DIR) --with $(RUN_WITH) --parallel-args "$(PARALLEL_ARGS)" \
-	  --timed-jobs $(TIMED_JOBS)
+	  --timed-jobs $(TIMED_JOBS) --untimed-jobs $(UNTIMED_JOBS)
 
 # The cells' parts into shoot.csv, drop.csv, models.csv and the benchmark JSONs, in plan order.
 merge:

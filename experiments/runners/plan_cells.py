@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
 """Plans the shoot and drop scenarios as independent commands (`make cells`). Writes into
 RESULTS_DIR:
-  untimed.txt  one shell command per line, untimed (may fill every core): the FAST-like's
-               offline decomposition, each (frame set, model)'s reference answers, each drop
-               model's simulation followed by its references;
+  untimed.txt  one shell command per line, untimed (may fill every core): each drop model's
+               simulation followed by its references (one line: the references read the
+               simulation's frames), the FAST-like's offline decomposition, each (frame set,
+               model)'s reference answers; no line reads or writes what another writes, so
+               they may run in any order and at once (run_cells.py checks it);
   cells.txt    one shell command per line, one per (scenario, frame set, model, method)
                cell, timed (never two on one core): ccd-bench on that cell alone, writing
                its own parts into RESULTS_DIR/parts/;
@@ -82,17 +84,9 @@ def main():
     limit = ["--limit", args.limit] if args.limit else []
     fast_cache = os.path.join(r, "cache", "fast")
 
-    untimed = [command(os.path.join(b, "fast-decompose"), "--cache", fast_cache, "--csv",
-                       os.path.join(r, "fast-pieces.csv"),
-                       *[os.path.join(args.models_dir, m) for m in dict.fromkeys(models + drop_models)])
-               + " || [ $? -eq 3 ]"]  # 3: some model is not a closed 2-manifold (its row says why)
-    frames_of = {}  # (scenario, frame set) -> frames file
-    for s in sets:
-        frames_of["shoot", s] = os.path.join(args.frames_dir, s + ".json")
-        for m in models:
-            untimed.append(making(os.path.join(r, "reference", s)) + command(os.path.join(b, "ccd-reference"), "--moving", os.path.join(args.models_dir, m),
-                                   "--frames", frames_of["shoot", s], "--csv",
-                                   os.path.join(r, "reference", s, stem(m) + ".csv"), *limit))
+    # The drop chains first: each is the longest line (a simulation of thousands of steps, then
+    # their references), so a pool running untimed.txt in order ends on the short lines.
+    untimed, frames_of = [], {}  # frames_of: (scenario, frame set) -> frames file
     for m in drop_models:
         s = "drop-" + stem(m)
         frames_of["drop", s] = os.path.join(r, "frames", s + ".json")
@@ -102,6 +96,17 @@ def main():
                        + command(os.path.join(b, "ccd-reference"), "--moving", os.path.join(args.models_dir, m),
                                  "--frames", frames_of["drop", s], "--csv",
                                  os.path.join(r, "reference", s, stem(m) + ".csv"), *limit))
+
+    untimed.append(command(os.path.join(b, "fast-decompose"), "--cache", fast_cache, "--csv",
+                           os.path.join(r, "fast-pieces.csv"),
+                           *[os.path.join(args.models_dir, m) for m in dict.fromkeys(models + drop_models)])
+                   + " || [ $? -eq 3 ]")  # 3: some model is not a closed 2-manifold (its row says why)
+    for s in sets:
+        frames_of["shoot", s] = os.path.join(args.frames_dir, s + ".json")
+        for m in models:
+            untimed.append(making(os.path.join(r, "reference", s)) + command(os.path.join(b, "ccd-reference"), "--moving", os.path.join(args.models_dir, m),
+                                   "--frames", frames_of["shoot", s], "--csv",
+                                   os.path.join(r, "reference", s, stem(m) + ".csv"), *limit))
 
     plan = [("shoot", s, m, method) for s in sets for m in models for method in methods]
     plan += [("drop", "drop-" + stem(m), m, method) for m in drop_models for method in methods

@@ -1,0 +1,130 @@
+"""run_cells.py's pool of untimed commands (their dependencies, order, failure), on small
+made-up plans (pytest; `make test` runs it)."""
+import os
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+RUNNERS = os.path.join(HERE, "..", "runners")
+sys.path.insert(0, RUNNERS)
+
+import run_cells  # noqa: E402
+
+# A stand-in tool: sleeps, fails when its --frames file is missing, then writes its --csv/--out file.
+TOOL = """import os, sys, time
+a = sys.argv[1:]
+get = lambda flag: a[a.index(flag) + 1] if flag in a else None
+time.sleep(float(get("--sleep") or 0))
+if get("--frames") and not os.path.exists(get("--frames")):
+    sys.exit("tool: " + get("--frames") + ": missing")
+for flag in ("--csv", "--out"):
+    if get(flag):
+        open(get(flag), "w").write("done\\n")
+"""
+
+
+def plan_lines():
+    """untimed.txt as plan_cells.py writes it, for two shoot sets, two models and one drop model."""
+    r, b, m, f = "R", "B/bin", "M", "F"
+    lines = [f"mkdir -p {r}/frames {r}/reference/drop-golf && {b}/ccd-drop --model {m}/golf.obj "
+             f"--out {r}/frames/drop-golf.json --drops 3 && {b}/ccd-reference --moving {m}/golf.obj "
+             f"--frames {r}/frames/drop-golf.json --csv {r}/reference/drop-golf/golf.csv",
+             f"{b}/fast-decompose --cache {r}/cache/fast --csv {r}/fast-pieces.csv {m}/golf.obj {m}/teapot.obj "
+             "|| [ $? -eq 3 ]"]
+    for s in ("shoot-1", "shoot-3"):
+        for model in ("golf", "teapot"):
+            lines.append(f"mkdir -p {r}/reference/{s} && {b}/ccd-reference --moving {m}/{model}.obj "
+                         f"--frames {f}/{s}.json --csv {r}/reference/{s}/{model}.csv --limit 20")
+    return lines
+
+
+def test_the_planned_untimed_lines_are_independent():
+    """Each line writes its own files; the drop's references read its simulation's frames in the
+    same line; the folders every line of a set makes (mkdir -p) are not a dependency."""
+    lines = plan_lines()
+    assert run_cells.untimed_dependencies(lines) == [[] for _ in lines]
+    assert run_cells.dependency_waves(lines) == [list(range(len(lines)))]
+    written, named = run_cells.line_paths(lines[0])
+    assert written == {"R/frames/drop-golf.json", "R/reference/drop-golf/golf.csv"}
+    assert "R/frames/drop-golf.json" in named and "R/reference/drop-golf" not in named
+
+
+def test_dependent_lines_wait_for_the_lines_they_need():
+    lines = ["ccd-drop --model m.obj --out F/drop.json",                      # 0
+             "ccd-reference --moving m.obj --frames F/drop.json --csv R/d.csv",  # 1 reads 0's frames
+             "ccd-reference --moving a.obj --frames s.json --csv R/a.csv",      # 2
+             "fast-decompose --cache C --csv p.csv a.obj",                       # 3
+             "ccd-bench --set=cache=C --out=o.csv",                              # 4 reads in 3's cache folder
+             "other --csv R/a.csv",                                              # 5 writes 2's file again
+             "reader --frames=s.json --csv ./R/x.csv",                           # 6 nothing of the others'
+             "rewrite --out s.json"]                                             # 7 writes what 2 and 6 read
+    assert run_cells.untimed_dependencies(lines) == [[], [0], [], [], [3], [2], [], [2, 6]]
+    assert run_cells.dependency_waves(lines) == [[0, 2, 3, 6], [1, 4, 5, 7]]
+
+
+def test_last_state_keeps_what_a_terminal_shows():
+    assert run_cells.last_state("\rframe 20/40\rframe 40/40\ndone\r\n\n") == "frame 40/40\ndone"
+
+
+def write_plan(folder, untimed, cells):
+    os.makedirs(folder, exist_ok=True)
+    for name, lines in (("untimed.txt", untimed), ("cells.txt", cells)):
+        with open(os.path.join(folder, name), "w") as f:
+            f.writelines(line + "\n" for line in lines)
+
+
+def run_cells_on(folder, *args):
+    return subprocess.run([sys.executable, os.path.join(RUNNERS, "run_cells.py"), str(folder), *args],
+                          capture_output=True, text=True, cwd=str(folder))
+
+
+def test_the_pool_runs_a_reader_after_its_writer(tmp_path):
+    """On two cores the simulation-like line and an independent one start together; the line
+    that reads the simulation's frames starts only when it has ended (or it would fail)."""
+    (tmp_path / "tool.py").write_text(TOOL)
+    tool = f"{sys.executable} tool.py"
+    untimed = [f"{tool} --sleep 1 --out frames.json",
+               f"{tool} --sleep 0.2 --csv other.csv",
+               f"{tool} --frames frames.json --csv ref.csv"]
+    write_plan(tmp_path, untimed, [f"{tool} --frames ref.csv --csv cell.csv"])
+    done = run_cells_on(tmp_path, "--untimed-jobs", "2")
+    assert done.returncode == 0, done.stderr
+    assert (tmp_path / "cell.csv").exists()
+    log = done.stderr.splitlines()
+    started = [line for line in log if " started " in line]
+    assert [line.split()[2] for line in started] == ["1/3", "2/3", "3/3"]
+    assert "(2 running, 1 waiting)" in started[1]                 # the independent line did not wait
+    first_done = next(i for i, line in enumerate(log) if "untimed 1/3 done" in line)
+    assert log.index(started[2]) > first_done                      # the reader waited for its writer
+    assert any("run_cells: cells 1/1 (0 left after it)" in line for line in log)
+
+
+def test_the_pool_stops_at_the_first_failure_naming_it(tmp_path):
+    (tmp_path / "tool.py").write_text(TOOL)
+    tool = f"{sys.executable} tool.py"
+    untimed = [f"{tool} --sleep 5 --csv slow.csv", f"{tool} --frames missing.json --csv ref.csv",
+               f"{tool} --csv later.csv"]
+    write_plan(tmp_path, untimed, [f"{tool} --csv cell.csv"])
+    done = run_cells_on(tmp_path, "--untimed-jobs", "2")
+    assert done.returncode == 1
+    assert f"run_cells: failed (exit status 1): {untimed[1]}" in done.stderr
+    assert "tool: missing.json: missing" in done.stderr           # its output is shown
+    assert f"run_cells: stopping untimed 1/3: {untimed[0]}" in done.stderr
+    assert not (tmp_path / "slow.csv").exists() and not (tmp_path / "later.csv").exists()
+    assert not (tmp_path / "cell.csv").exists()
+
+
+def test_one_untimed_job_runs_in_order(tmp_path):
+    (tmp_path / "tool.py").write_text(TOOL)
+    tool = f"{sys.executable} tool.py"
+    write_plan(tmp_path, [f"{tool} --csv a.csv", f"{tool} --frames a.csv --csv b.csv"], ["true"])
+    done = run_cells_on(tmp_path, "--untimed-jobs", "1")
+    assert done.returncode == 0, done.stderr
+    assert "untimed: 2 commands on 1 cores at once" in done.stderr
+    assert run_cells_on(tmp_path, "--untimed-jobs", "0").returncode == 2
+
+
+def test_slurm_refuses_dependent_untimed_lines(tmp_path):
+    write_plan(tmp_path, ["a --out x.json", "b --frames x.json --csv y.csv"], ["true"])
+    done = run_cells_on(tmp_path, "--with", "slurm")
+    assert done.returncode == 2 and "untimed line 2 depends on an earlier one" in done.stderr
