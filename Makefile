@@ -48,8 +48,8 @@ RUN_WITH ?= serial
 PARALLEL_ARGS ?=
 # RUN_WITH=parallel on one machine: timed cells at once, each pinned to a core of its own.
 TIMED_JOBS ?= 1
-# Untimed work at once (the FAST-like's decomposition, references, drop simulations): serial,
-# a number of cores; parallel, GNU parallel's -j per machine.
+# Untimed work at once (the FAST-like's decomposition, references, drop simulations; the
+# sweep's references): serial, a number of cores; parallel, GNU parallel's -j per machine.
 UNTIMED_JOBS ?= $(JOBS)
 # Scaling runs every method of the registry but these: FCL's public path (seconds a query at
 # 1M triangles), and the FAST-like, whose virtual-face
@@ -162,12 +162,13 @@ stability: build
 	$(PYTHON) experiments/runners/run_stability.py --build-dir $(BUILD_DIR) --cases $(RESULTS_DIR)/stability-cases \
 	  --out $(RESULTS_DIR)/stability.csv
 
-# Speed against accuracy (experiments/runners/run_sweep.py): each method over its settings.
+# Speed against accuracy (experiments/runners/run_sweep.py): each method over its settings; the
+# missing references first, UNTIMED_JOBS at once, then the timed runs one at a time.
 .PHONY: sweep scaling
 sweep: build
 	$(PROVENANCE)
 	$(PYTHON) experiments/runners/run_sweep.py --bench $(BUILD_DIR)/bin/ccd-bench --models-dir $(MODELS_DIR) \
-	  --frames $(SHOOT_FRAMES) --out-dir $(RESULTS_DIR) --models $(SWEEP_MODELS) $(SWEEP_ARGS)
+	  --frames $(SHOOT_FRAMES) --out-dir $(RESULTS_DIR) --models $(SWEEP_MODELS) --jobs $(UNTIMED_JOBS) $(SWEEP_ARGS)
 
 # How cost grows (experiments/runners/run_scaling.py): one family at growing sizes, up to 1M triangles.
 # The generated models go into the build folder, not the repository.

@@ -1,5 +1,6 @@
-"""run_cells.py's pool of untimed commands (their dependencies, order, failure), on small
-made-up plans (pytest; `make test` runs it)."""
+"""run_cells.py's pool of untimed commands (their dependencies, order, failure) and run_sweep.py's
+references, on small made-up plans (pytest; `make test` runs it)."""
+import json
 import os
 import subprocess
 import sys
@@ -9,6 +10,7 @@ RUNNERS = os.path.join(HERE, "..", "runners")
 sys.path.insert(0, RUNNERS)
 
 import run_cells  # noqa: E402
+import run_sweep  # noqa: E402
 
 # A stand-in tool: sleeps, fails when its --frames file is missing, then writes its --csv/--out file.
 TOOL = """import os, sys, time
@@ -128,3 +130,42 @@ def test_slurm_refuses_dependent_untimed_lines(tmp_path):
     write_plan(tmp_path, ["a --out x.json", "b --frames x.json --csv y.csv"], ["true"])
     done = run_cells_on(tmp_path, "--with", "slurm")
     assert done.returncode == 2 and "untimed line 2 depends on an earlier one" in done.stderr
+
+
+# ---------------------------------------------------------------- run_sweep.py
+def test_reference_names_follow_ccd_bench():
+    """DIR/<frames name>/<model name>.csv, and -threshold-X for another threshold, X as C++ prints
+    a double (the names of results/reference/shoot-1/ of the committed run)."""
+    path = lambda t: run_sweep.reference_path("R", "F/shoot-1.json", "bunny.ply", t, 1e-3)
+    assert path(None) == path(1e-3) == os.path.join("R", "shoot-1", "bunny.csv")
+    assert [os.path.basename(path(float(t))) for t in run_sweep.THRESHOLDS] == [
+        "bunny-threshold-0.1.csv", "bunny-threshold-0.01.csv", "bunny.csv", "bunny-threshold-0.0001.csv",
+        "bunny-threshold-1e-05.csv", "bunny-threshold-1e-06.csv"]
+
+
+def test_missing_references_skip_the_stored_ones(tmp_path):
+    frames = tmp_path / "shoot-3.json"
+    frames.write_text(json.dumps({"threshold": 0.001, "frames": [{}] * 4}))
+    stored = tmp_path / "ref" / "shoot-3"
+    stored.mkdir(parents=True)
+    (stored / "golf.csv").write_text("frame,t_thr\n" + "".join(f"{k},1\n" for k in range(4)))
+    (stored / "car.csv").write_text("frame,t_thr\n0,1\n")   # fewer rows than the frames: computed again
+    runs = [(str(frames), ["golf.obj", "car.stl"], "rssca-toc", "threshold=1e-3", ["--threshold=1e-3"]),
+            (str(frames), ["golf.obj"], "rssca-toc", "stage1=off", ["--set=stage1=off"]),
+            (str(frames), ["golf.obj"], "rssca", "threshold=1e-5", ["--threshold=1e-5"])]
+    got = run_sweep.missing_references(runs, "M", str(tmp_path / "ref"), None, "ccd-reference")
+    assert [os.path.basename(p) for p, _ in got] == ["car.csv", "golf-threshold-1e-05.csv"]
+    assert got[1][1] == ["ccd-reference", "--moving", os.path.join("M", "golf.obj"), "--frames", str(frames),
+                         "--csv", got[1][0], "--threshold", "1e-05"]
+    # with --limit 1 the stored car.csv is enough
+    got = run_sweep.missing_references(runs, "M", str(tmp_path / "ref"), 1, "ccd-reference")
+    assert [os.path.basename(p) for p, _ in got] == ["golf-threshold-1e-05.csv"] and got[0][1][-2:] == ["--limit", "1"]
+
+
+def test_summary_rows_carry_the_frame_set():
+    rows = [dict(frame="0", verdict="correct", toc_error="0.001", time_us="1000", collide="1"),
+            dict(frame="1", verdict="late", toc_error="-0.003", time_us="3000", collide="1")]
+    s = run_sweep.summarise("rssca-toc", "stage1=off", "car.stl", rows, "shoot-3")
+    assert s["frame_set"] == "shoot-3" and s["threshold"] == 1e-3 and s["mean_ms"] == 2.0
+    assert s["non_conservative"] == 1 and s["toc_error_worst"] == -0.003
+    assert run_sweep.SUMMARY_COLUMNS[:4] == ["method", "settings", "frame_set", "model"]
