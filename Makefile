@@ -19,6 +19,8 @@ ifeq ($(QUICK),1)
   DROP_ARGS ?= --drops 3
   SWEEP_MODELS ?= golf.obj,teapot.obj
   SWEEP_ARGS ?= --limit 5
+  SWEEP_ABLATION_SET ?= $(word 2,$(SHOOT_SETS))
+  SWEEP_ABLATION_MODELS ?= golf.obj
   SCALING_ARGS ?= --frames 3 --sizes 2
   FRAMES_LIMIT := 20
   MIN_TIME ?= 0.1
@@ -31,6 +33,8 @@ else
   DROP_ARGS ?=
   SWEEP_MODELS ?= torusknot.obj,bunny.ply,dragon.ply
   SWEEP_ARGS ?=
+  SWEEP_ABLATION_SET ?= shoot-3
+  SWEEP_ABLATION_MODELS ?= torusknot.obj,car.stl
   SCALING_ARGS ?=
   FRAMES_LIMIT :=
   MIN_TIME ?= 1
@@ -51,6 +55,9 @@ TIMED_JOBS ?= 1
 # Untimed work at once (the FAST-like's decomposition, references, drop simulations; the
 # sweep's references): serial, a number of cores; parallel, GNU parallel's -j per machine.
 UNTIMED_JOBS ?= $(JOBS)
+# The sweep's second frame set: the ablation of SWEEP_ABLATION_METHODS on SWEEP_ABLATION_MODELS
+# (the RSS-CA issue: rssca-toc on shoot-3 for the torus knot and the car); empty: none.
+SWEEP_ABLATION_METHODS ?= rssca-toc
 # Scaling runs every method of the registry but these: FCL's public path (seconds a query at
 # 1M triangles), and the FAST-like, whose virtual-face
 # decomposition of the larger sizes takes longer than the whole run (README.md, "Run time").
@@ -162,13 +169,16 @@ stability: build
 	$(PYTHON) experiments/runners/run_stability.py --build-dir $(BUILD_DIR) --cases $(RESULTS_DIR)/stability-cases \
 	  --out $(RESULTS_DIR)/stability.csv
 
-# Speed against accuracy (experiments/runners/run_sweep.py): each method over its settings; the
-# missing references first, UNTIMED_JOBS at once, then the timed runs one at a time.
+# Speed against accuracy (experiments/runners/run_sweep.py): each method over its settings on
+# SHOOT_FRAMES, and the ablation of SWEEP_ABLATION_METHODS on SWEEP_ABLATION_SET; the missing
+# references first, UNTIMED_JOBS at once, then the timed runs one at a time.
 .PHONY: sweep scaling
 sweep: build
 	$(PROVENANCE)
 	$(PYTHON) experiments/runners/run_sweep.py --bench $(BUILD_DIR)/bin/ccd-bench --models-dir $(MODELS_DIR) \
-	  --frames $(SHOOT_FRAMES) --out-dir $(RESULTS_DIR) --models $(SWEEP_MODELS) --jobs $(UNTIMED_JOBS) $(SWEEP_ARGS)
+	  --frames $(SHOOT_FRAMES) --out-dir $(RESULTS_DIR) --models $(SWEEP_MODELS) --jobs $(UNTIMED_JOBS) \
+	  $(if $(SWEEP_ABLATION_SET),--ablation-frames $(FRAMES_DIR)/$(SWEEP_ABLATION_SET).json \
+	    --ablation-models $(SWEEP_ABLATION_MODELS) --ablation-methods $(SWEEP_ABLATION_METHODS)) $(SWEEP_ARGS)
 
 # How cost grows (experiments/runners/run_scaling.py): one family at growing sizes, up to 1M triangles.
 # The generated models go into the build folder, not the repository.

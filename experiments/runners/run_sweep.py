@@ -13,6 +13,11 @@ FAST-like's threshold and its other decomposition (the depth bound); FCL's only 
 continuousCollide has no setting that changes its answers and takes 0.1 to 1 s a query,
 so it is not swept (its shoot rows show how it fails).
 
+--ablation-frames FILE runs, on that second frames file and --ablation-models, the ablation
+of each of --ablation-methods (default rssca-toc): its rows that are not an accuracy knob
+(threshold=, bv=), after its defaults row (threshold=1e-3, what the ablation is measured
+against). Their rows carry that file's frame set (`frame_set`, e.g. shoot-3).
+
 Order: first every reference answer the runs need and the reference folder lacks
 (ccd-bench's layout, DIR/<frames name>/<model name>[-threshold-X].csv, so those of the
 default threshold are the ones `make run-cells` wrote) is computed by ccd-reference, --jobs at
@@ -20,6 +25,7 @@ once (untimed; default os.cpu_count()); then the timed ccd-bench runs, one at a 
 
 Usage: run_sweep.py --bench build/bin/ccd-bench --models-dir DIR --frames FILE --out-dir DIR
                     [--models torusknot.obj,bunny.ply,dragon.ply] [--limit N] [--jobs N]
+                    [--ablation-frames FILE --ablation-models a.obj,b.stl [--ablation-methods rssca-toc]]
 """
 import argparse
 import csv
@@ -80,6 +86,10 @@ SWEEPS = {
     "fcl-oriented": settings(("bv=obbrss", ["bv=obbrss"]), ("bv=rss", ["bv=rss"])),
 }
 SETTINGS = [(method, name, extra) for method, rows in SWEEPS.items() for name, extra in rows]
+# The accuracy knobs (the speed-accuracy curves); every other row is an ablation, measured
+# against the defaults row (analysis/figures.py reads them so).
+KNOBS = ("threshold=", "bv=")
+DEFAULTS = "threshold=1e-3"
 SUMMARY_COLUMNS = ["method", "settings", "frame_set", "model", "threshold", "frames", "status", "mean_ms", "worst_ms", "collide",
                    "correct", "missed", "false_contact", "early", "late", "gave_up", "non_conservative",
                    "toc_error_mean", "toc_error_worst", "note"]
@@ -87,6 +97,12 @@ SUMMARY_COLUMNS = ["method", "settings", "frame_set", "model", "threshold", "fra
 
 def threshold_of(setting):
     return float(setting.split("=")[1]) if setting.startswith("threshold=") else 1e-3
+
+
+def ablation_rows(method):
+    """A method's ablation: its defaults row, then its rows that are not an accuracy knob."""
+    rows = SWEEPS[method]
+    return [r for r in rows if r[0] == DEFAULTS] + [r for r in rows if not r[0].startswith(KNOBS)]
 
 
 def stem(path):
@@ -175,11 +191,24 @@ def main():
     ap.add_argument("--limit", type=int)
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
                     help="reference answers computed at once before the timed runs (default os.cpu_count())")
+    ap.add_argument("--ablation-frames", help="a second frames file for the ablation rows (e.g. shoot-3.json)")
+    ap.add_argument("--ablation-models", default="", help="models of the ablation on --ablation-frames")
+    ap.add_argument("--ablation-methods", default="rssca-toc", help="methods whose ablation runs there")
     args = ap.parse_args()
     if args.jobs < 1:
         sys.exit(f"run_sweep: --jobs {args.jobs}: at least 1")
     models = [m for m in args.models.split(",") if m]
     runs = [(args.frames, models, method, setting, extra) for method, setting, extra in SETTINGS]
+    if args.ablation_frames:
+        ablation_models = [m for m in args.ablation_models.split(",") if m]
+        methods = [m for m in args.ablation_methods.split(",") if m]
+        unknown = [m for m in methods if m not in SWEEPS or len(ablation_rows(m)) < 2]
+        if unknown or not ablation_models:
+            sys.exit(f"run_sweep: --ablation-frames needs --ablation-models and methods with an ablation in SWEEPS "
+                     f"(not: {', '.join(unknown) or 'none given'}; with one: "
+                     f"{', '.join(m for m in SWEEPS if len(ablation_rows(m)) > 1)})")
+        runs += [(args.ablation_frames, ablation_models, method, setting, extra)
+                 for method in methods for setting, extra in ablation_rows(method)]
     for frames, _, _, _, _ in runs:
         if not os.path.exists(frames):
             sys.exit(f"run_sweep: {frames}: no such frames file")

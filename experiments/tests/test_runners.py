@@ -1,9 +1,12 @@
 """run_cells.py's pool of untimed commands (their dependencies, order, failure) and run_sweep.py's
-references, on small made-up plans (pytest; `make test` runs it)."""
+references and ablation rows, on small made-up plans (pytest; `make test` runs it)."""
+import csv
 import json
 import os
 import subprocess
 import sys
+
+import pytest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 RUNNERS = os.path.join(HERE, "..", "runners")
@@ -143,6 +146,14 @@ def test_reference_names_follow_ccd_bench():
         "bunny-threshold-1e-05.csv", "bunny-threshold-1e-06.csv"]
 
 
+def test_ablation_rows_are_the_defaults_then_the_techniques():
+    rows = run_sweep.ablation_rows("rssca-toc")
+    assert rows[0][0] == "threshold=1e-3" and len(rows) == 1 + sum(
+        not name.startswith(("threshold=", "bv=")) for name, _ in run_sweep.SWEEPS["rssca-toc"])
+    assert not any(name.startswith(("threshold=", "bv=")) for name, _ in rows[1:])
+    assert run_sweep.ablation_rows("fcl-oriented") == []   # accuracy knobs only
+
+
 def test_missing_references_skip_the_stored_ones(tmp_path):
     frames = tmp_path / "shoot-3.json"
     frames.write_text(json.dumps({"threshold": 0.001, "frames": [{}] * 4}))
@@ -169,3 +180,11 @@ def test_summary_rows_carry_the_frame_set():
     assert s["frame_set"] == "shoot-3" and s["threshold"] == 1e-3 and s["mean_ms"] == 2.0
     assert s["non_conservative"] == 1 and s["toc_error_worst"] == -0.003
     assert run_sweep.SUMMARY_COLUMNS[:4] == ["method", "settings", "frame_set", "model"]
+
+
+def test_sweep_refuses_an_ablation_without_one(tmp_path):
+    done = subprocess.run([sys.executable, os.path.join(RUNNERS, "run_sweep.py"), "--bench", "none",
+                           "--models-dir", "M", "--frames", "F.json", "--out-dir", str(tmp_path),
+                           "--ablation-frames", "G.json", "--ablation-models", "car.stl",
+                           "--ablation-methods", "fcl-oriented"], capture_output=True, text=True)
+    assert done.returncode == 1 and "not: fcl-oriented" in done.stderr
