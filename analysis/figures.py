@@ -8,7 +8,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from . import tables, thesis  # noqa: E402
-from .load import method_order, model_order  # noqa: E402
+from .load import frame_set_order, method_order, model_order  # noqa: E402
 
 
 
@@ -58,15 +58,14 @@ def pareto(points):
 def speed_accuracy(shoot, sweep, methods, out_dir, frame_set):
     """Mean time per query against the median time-of-contact error, per model, on one frame set;
     one point per method from shoot.csv, or one curve per method over the settings of
-    sweep-frames.csv when it ran on this set (sweep: its rows of the set, None when none).
+    sweep-frames.csv when its accuracy knobs ran on this set (sweep: its rows of the set, None
+    when none).
     The Pareto front (no other point both faster and more accurate) is the dashed line."""
-    if sweep is not None and sweep.empty:
-        sweep = None
+    # The accuracy knobs only: thresholds (RSS-CA, FAST-like) and FCL's bounding volume; the
+    # other settings are the ablation's (a set with only an ablation has no curves).
+    sweep = knob_sweep(sweep)
     if sweep is not None:
-        # The accuracy knobs only: thresholds (RSS-CA, FAST-like) and FCL's bounding volume;
-        # the other settings are the ablation's.
-        knob = sweep["settings"].str.startswith("threshold=") | sweep["settings"].str.startswith("bv=")
-        data = sweep[knob]
+        data = sweep
     else:
         data = shoot.assign(settings="")
     models = model_order(data["model"])
@@ -180,30 +179,55 @@ def rssca_stages(shoot, drop, out_dir):
     return save(fig, out_dir, "rssca-stages")
 
 
+KNOBS = ("threshold=", "bv=")   # the accuracy knobs of sweep-frames.csv; other settings are ablations
+DEFAULTS = "threshold=1e-3"     # the defaults every ablation is measured against (run_sweep.py)
+
+
+def is_knob(settings):
+    return settings.str.startswith(KNOBS)
+
+
+def knob_sweep(sweep):
+    """The rows of an accuracy-knob sweep, None when there is none: a frame set on which only an
+    ablation ran (its defaults row and the ablated settings) has no curve to draw."""
+    if sweep is None or sweep.empty:
+        return None
+    knob = is_knob(sweep["settings"])
+    return sweep[knob] if (knob & (sweep["settings"] != DEFAULTS)).any() else None
+
+
 def ablation_methods(sweep):
     """The methods of sweep-frames.csv with settings beyond the accuracy knobs (threshold, bv): the ablated ones."""
     if sweep is None:
         return []
-    knob = sweep["settings"].str.startswith("threshold=") | sweep["settings"].str.startswith("bv=")
-    return method_order(sweep.loc[~knob, "method"])
+    return method_order(sweep.loc[~is_knob(sweep["settings"]), "method"])
 
 
-def ablation(sweep, method, methods, out_dir):
-    """One method's mean time per query under each of its settings in sweep-frames.csv, per
-    model, against its defaults (threshold 1e-3): ablation-METHOD."""
+def ablation_table(sweep, method):
+    """One method's mean time per query (ms) under each of its ablation settings, per model
+    (columns), on the rows given (one frame set): the defaults (threshold 1e-3) first, named
+    'defaults', then the other settings by name; only the defaults of the knob rows."""
     r = sweep[(sweep["method"] == method) & (sweep["frame"] >= 0)]
-    # One technique off or retuned at a time, against the defaults (threshold 1e-3).
-    r = r[~r["settings"].str.startswith("threshold=") | (r["settings"] == "threshold=1e-3")]
-    r = r.assign(settings=r["settings"].replace({"threshold=1e-3": "defaults"}))
+    r = r[~is_knob(r["settings"]) | (r["settings"] == DEFAULTS)]
+    r = r.assign(settings=r["settings"].replace({DEFAULTS: "defaults"}))
     g = r.groupby(["model", "settings"])["time_us"].mean().unstack("model") / 1000.0
-    g = g.loc[[i for i in ["defaults"] if i in g.index] + sorted(i for i in g.index if i != "defaults")]
+    g = g[model_order(g.columns)]
+    return g.loc[[i for i in ["defaults"] if i in g.index] + sorted(i for i in g.index if i != "defaults")]
+
+
+def ablation(sweep, method, methods, out_dir, frame_set):
+    """One method's mean time per query under each of its settings in sweep-frames.csv on one
+    frame set (sweep: its rows of the set), per model, against its defaults (threshold 1e-3):
+    ablation-METHOD-SET."""
+    g = ablation_table(sweep, method)
     fig, ax = plt.subplots(figsize=(8, 4.5))
     g.plot.bar(ax=ax, logy=True)
     ax.set_ylabel("mean time per query (ms)")
     ax.set_xlabel(f"{methods.label(method)} with one technique off or retuned (defaults: all on, threshold 1e-3)")
+    ax.set_title(f"{frame_set}: ablation of {methods.label(method)}", fontsize=9)
     ax.grid(True, axis="y", alpha=0.3)
     fig.tight_layout()
-    return save(fig, out_dir, f"ablation-{method}")
+    return save(fig, out_dir, f"ablation-{method}-{frame_set}")
 
 
 def scaling(shoot, models, scaling_df, methods, out_dir):
@@ -253,8 +277,8 @@ def scaling(shoot, models, scaling_df, methods, out_dir):
 
 def write_all(res, out_dir, models_dir=None, shoot_frames=None):
     """Per shoot frame set: frames-SET-MODEL and speed-accuracy-SET; frames-drop-MODEL; the
-    thesis' RSS-CA stages and the scaling on the thesis' frame set; ablation-METHOD for each
-    method the sweep ablates."""
+    thesis' RSS-CA stages and the scaling on the thesis' frame set; ablation-METHOD-SET for each
+    method the sweep ablates on each frame set it ran on."""
     made = []
     ts = tables.thesis_set(res.shoot)
     for fs in tables.shoot_sets(res.shoot):
@@ -273,8 +297,10 @@ def write_all(res, out_dir, models_dir=None, shoot_frames=None):
     if res.sweep is None:
         print("analysis: note: sweep-frames.csv absent; no ablation and no speed-accuracy curves "
               "(the speed-accuracy figures show one point per method)")
-    for me in ablation_methods(res.sweep):
-        made += ablation(res.sweep, me, res.methods, out_dir)
+    for fs in frame_set_order(res.sweep["frame_set"]) if res.sweep is not None else []:
+        of = tables.of_set(res.sweep, fs)
+        for me in ablation_methods(of):
+            made += ablation(of, me, res.methods, out_dir, fs)
     if res.scaling is None:
         print("analysis: note: scaling.csv absent; the scaling figure uses the benchmark's models")
     made += scaling(thesis_runs, tables.memory_of_set(res.models, ts), res.scaling, res.methods, out_dir)

@@ -188,6 +188,31 @@ def stage_macros(M, prefix, runs):
         M[f"{prefix}Stage{w}Pct"] = num((st["stage"] == i).mean() if st is not None and len(st) else float("nan"), "pct")
 
 
+def ablation_macros(M, sweep, methods, sets):
+    """Per method and frame set of the sweep's ablations (figures.ablation_table): \\ifhaveAblationMETHODSET,
+    AblationMETHODSET{Models,DefaultsMs,MaxRatio,MaxSetting,MaxModel,MinRatio,MinSetting,MinModel}: the
+    models, the defaults' mean time over them, and the setting and model of the largest and the
+    smallest time over the defaults' (above 1: slower without the technique)."""
+    from .figures import ablation_methods, ablation_table
+    for fs in sets:
+        of = tables.of_set(sweep, fs) if sweep is not None else None
+        ablated = ablation_methods(of) if of is not None and len(of) else []
+        for me in methods:
+            k = f"Ablation{cs(me)}{cs(fs)}"
+            g = ablation_table(of, me) if me in ablated else None
+            have = g is not None and "defaults" in g.index and len(g.index) > 1
+            M[f"have{k}"] = bool(have)
+            ratio = g.drop(index="defaults") / g.loc["defaults"] if have else None
+            stacked = ratio.stack().dropna() if have else []
+            M[f"{k}Models"] = tex_text(", ".join(thesis.pretty(m) for m in g.columns)) if have else "n/a"
+            M[f"{k}DefaultsMs"] = num(g.loc["defaults"].mean()) if have else "n/a"
+            for name, pick in [("Max", "idxmax"), ("Min", "idxmin")]:
+                at = getattr(stacked, pick)() if len(stacked) else None
+                M[f"{k}{name}Ratio"] = num(stacked[at]) if at is not None else "n/a"
+                M[f"{k}{name}Setting"] = tex_text(at[0]) if at is not None else "n/a"
+                M[f"{k}{name}Model"] = tex_text(thesis.pretty(at[1])) if at is not None else "n/a"
+
+
 def compute(res, results_dir_tex):
     """Every macro. Shoot macros without a set name are the thesis' frame set's (shoot-1);
     per-set ones carry the set (ShootThree...). Every registered method gets the same macros."""
@@ -238,6 +263,8 @@ def compute(res, results_dir_tex):
     M["havedrop"] = res.drop is not None
     M["havepieces"] = res.pieces is not None
     M["havesweep"] = res.sweep is not None
+    sweep_sets = tables.shoot_sets(res.sweep) if res.sweep is not None else []
+    ablation_macros(M, res.sweep, methods, KNOWN_SETS + [x for x in sweep_sets if x not in KNOWN_SETS])
     M["havestability"] = res.stability is not None
     M["havescaling"] = res.scaling is not None
     for me in methods:  # \ifhaveMETHOD: the method has rows (the paper declares the ones it guards)

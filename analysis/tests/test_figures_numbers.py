@@ -53,7 +53,60 @@ def test_sweep_figures(results_dir, tmp_path):
     assert set(res.sweep["frame_set"]) == {"shoot-1"}          # no provenance: the sweep ran on shoot-1
     assert figures.ablation_methods(res.sweep) == ["rssca"]
     names = {os.path.basename(p) for p in figures.write_all(res, str(tmp_path / "figures"))}
-    assert "ablation-rssca.png" in names and "ablation-fast.png" not in names
+    assert "ablation-rssca-shoot-1.png" in names and not any(n.startswith("ablation-fast") for n in names)
+
+
+def sweep_with_ablation(results_dir):
+    """sweep-frames.csv as run_sweep.py writes it now (frame_set a column): RSS-CA's thresholds and
+    one ablation row on shoot-1, and RSS-CA-ToC's ablation on shoot-3 (golf: the defaults, 4 and
+    8 ms; stage1=off twice as slow; split_ratio=0.1 half the time)."""
+    import pandas as pd
+    shoot = pd.read_csv(os.path.join(results_dir, "shoot.csv"), dtype=str, keep_default_na=False)
+    one = shoot[(shoot["frame_set"] == "shoot-1") & (shoot["method"] == "rssca")]
+    three = shoot[(shoot["frame_set"] == "shoot-3") & (shoot["method"] == "rssca")].assign(method="rssca-toc")
+    times = three["time_us"].astype(float)
+    parts = [one.assign(settings=s) for s in ["threshold=1e-3", "threshold=1e-2", "stage2=off"]]
+    parts += [three.assign(settings="threshold=1e-3"),
+              three.assign(settings="stage1=off", time_us=(2 * times).astype(str)),
+              three.assign(settings="split_ratio=0.1", time_us=(times / 2).astype(str))]
+    sweep = pd.concat(parts)
+    sweep[["settings"] + [c for c in sweep.columns if c != "settings"]].to_csv(
+        os.path.join(results_dir, "sweep-frames.csv"), index=False)
+
+
+def test_ablation_per_frame_set(results_dir, tmp_path):
+    """One ablation figure per method and frame set it ran on, named by both; a set with only an
+    ablation (its defaults row) keeps shoot.csv's one point per method in its speed-accuracy figure."""
+    from analysis.load import Results
+    sweep_with_ablation(results_dir)
+    res = Results(results_dir)
+    assert list(res.sweep.groupby("frame_set")["settings"].nunique().items()) == [("shoot-1", 3), ("shoot-3", 3)]
+    names = {os.path.basename(p) for p in figures.write_all(res, str(tmp_path / "figures"))}
+    ablations = sorted(n for n in names if n.startswith("ablation") and n.endswith(".png"))
+    assert ablations == ["ablation-rssca-shoot-1.png", "ablation-rssca-toc-shoot-3.png"]
+    three = res.sweep[res.sweep["frame_set"] == "shoot-3"]
+    assert figures.knob_sweep(three) is None and figures.knob_sweep(res.sweep[res.sweep["frame_set"] == "shoot-1"]) is not None
+    g = figures.ablation_table(three, "rssca-toc")
+    assert list(g.index) == ["defaults", "split_ratio=0.1", "stage1=off"] and list(g.columns) == ["golf.obj"]
+    assert list(g["golf.obj"]) == [6.0, 3.0, 12.0]
+
+
+def test_ablation_numbers(results_dir, tmp_path):
+    from analysis.load import Results
+    sweep_with_ablation(results_dir)
+    path = tmp_path / "numbers.tex"
+    numbers.write(Results(results_dir), str(path), results_dir)
+    tex = path.read_text()
+    want = {"AblationRsscaTocShootThreeModels": "golf", "AblationRsscaTocShootThreeDefaultsMs": "6.00",
+            "AblationRsscaTocShootThreeMaxRatio": "2.00", "AblationRsscaTocShootThreeMaxSetting": "stage1=off",
+            "AblationRsscaTocShootThreeMaxModel": "golf", "AblationRsscaTocShootThreeMinRatio": "0.500",
+            "AblationRsscaTocShootThreeMinSetting": "split\\_ratio=0.1",
+            "AblationRsscaShootOneMaxSetting": "stage2=off", "AblationRsscaShootOneMaxRatio": "1.00",
+            "AblationRsscaTocShootOneModels": "n/a", "AblationFastShootFourMaxRatio": "n/a"}
+    for k, v in want.items():
+        assert f"\\newcommand{{\\{k}}}{{{v}}}" in tex, k
+    assert "\\haveAblationRsscaTocShootThreetrue" in tex and "\\haveAblationRsscaShootOnetrue" in tex
+    assert "\\haveAblationRsscaTocShootOnefalse" in tex
 
 
 def test_settled_stage(res):
