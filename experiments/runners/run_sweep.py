@@ -9,7 +9,8 @@ Settings swept (SWEEPS below, one entry per method: adding a method's sweep is a
 rows there; a method without an entry is not swept): RSS-CA's distance threshold from 1e-1 to 1e-6 and each of
 its techniques switched off or retuned at the default threshold (an ablation); the same
 for RSS-CA-ToC (each addition over RSS-CA off, the split ratio, the margin, the leaf size); the
-FAST-like's threshold and its other decomposition (the depth bound); FCL's only knob for meshes, its bounding volume. FCL's public
+FAST-like's threshold and its other decomposition (the depth bound); FCL's only knob for meshes, its bounding volume
+(on the first 50 frames: FRAME_LIMITS). FCL's public
 continuousCollide has no setting that changes its answers and takes 0.1 to 1 s a query,
 so it is not swept (its shoot rows show how it fails).
 
@@ -87,6 +88,9 @@ SWEEPS = {
     "fcl-oriented": settings(("bv=obbrss", ["bv=obbrss"]), ("bv=rss", ["bv=rss"])),
 }
 SETTINGS = [(method, name, extra) for method, rows in SWEEPS.items() for name, extra in rows]
+# Methods whose sweep rows run only the first N frames: FCL's oriented CA with its RSS
+# volumes takes about 0.3 s a query (193 s of the 536 s sweep on 200 frames).
+FRAME_LIMITS = {"fcl-oriented": 50}
 # The accuracy knobs (the speed-accuracy curves); every other row is an ablation, measured
 # against the defaults row (analysis/figures.py reads them so).
 KNOBS = ("threshold=", "bv=")
@@ -238,7 +242,10 @@ def main():
             cmd = [args.bench, f"--models_dir={args.models_dir}", f"--frames={frames_file}",
                    f"--models={','.join(run_models)}", f"--methods={method}", f"--out={out}",
                    f"--reference_dir={reference_dir}", "--min_time=0.01",
-                   "--benchmark_format=csv"] + extra + ([f"--limit={args.limit}"] if args.limit else [])
+                   "--benchmark_format=csv"] + extra
+            limits = [n for n in (args.limit, FRAME_LIMITS.get(method)) if n]
+            if limits:
+                cmd.append(f"--limit={min(limits)}")
             done = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
             if done.returncode != 0:
                 sys.exit(f"run_sweep: {' '.join(cmd)} failed:\n{done.stderr}")
