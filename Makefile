@@ -66,7 +66,8 @@ SCALING_SKIP_METHODS ?= fcl,fast
 export FAST_CACHE_DIR ?= $(RESULTS_DIR)/cache/fast
 # Each target that writes results records what produced them: results/provenance/TARGET.json.
 PROVENANCE = mkdir -p $(RESULTS_DIR)/provenance && $(PYTHON) experiments/runners/machine_info.py \
-  $(RESULTS_DIR)/provenance/$@.json --build-dir $(BUILD_DIR) --command "make $@$(if $(QUICK), QUICK=$(QUICK))"
+  $(RESULTS_DIR)/provenance/$@.json --build-dir $(BUILD_DIR) --command "make $@$(if $(QUICK), QUICK=$(QUICK))" \
+  --outputs $(RESULTS_DIR) --outputs $(PAPER_DIR)/numbers.tex --outputs $(PAPER_DIR)/paper.pdf
 # A step of `make reproduce`, with the time it took.
 STEP = s=$$(date +%s); $(MAKE) --no-print-directory $(1) && echo "reproduce: make $(1) took $$(( $$(date +%s) - s )) s"
 
@@ -112,6 +113,7 @@ reproduce: deps build
 	rm -rf $(RESULTS_DIR)/reference $(RESULTS_DIR)/parts
 	mkdir -p $(RESULTS_DIR)
 	$(PYTHON) experiments/runners/machine_info.py $(RESULTS_DIR)/machine.json --build-dir $(BUILD_DIR) \
+	  --outputs $(RESULTS_DIR) --outputs $(PAPER_DIR)/numbers.tex --outputs $(PAPER_DIR)/paper.pdf \
 	  --command "make reproduce$(if $(QUICK), QUICK=$(QUICK))$(if $(filter-out serial,$(RUN_WITH)), RUN_WITH=$(RUN_WITH))"
 	@$(call STEP,cells)
 	@$(call STEP,run-cells)

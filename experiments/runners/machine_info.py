@@ -2,7 +2,10 @@
 """Writes machine.json: what produced the results beside it (machine, compiler, flags,
 library versions, commit, date, command). Standard library only.
 
-Usage: machine_info.py OUT.json --build-dir BUILD --command "make reproduce"
+Usage: machine_info.py OUT.json --build-dir BUILD --command "make reproduce" [--outputs PATH]...
+
+`commit_dirty` says whether tracked files differ from the commit, leaving out the --outputs
+paths (the run's own results and paper, which it rewrites as it goes).
 """
 import argparse
 import datetime
@@ -56,11 +59,14 @@ def main():
     ap.add_argument("out")
     ap.add_argument("--build-dir", default="build")
     ap.add_argument("--command", default="")
+    ap.add_argument("--outputs", action="append", default=[],
+                    help="a path the run writes (RESULTS_DIR, PAPER_DIR): not counted as a local change")
     args = ap.parse_args()
     packages = ["libfcl-dev", "libassimp-dev", "libeigen3-dev", "libbenchmark-dev", "libgtest-dev",
                 "libqhull-dev", "nlohmann-json3-dev", "g++", "cmake"]
     versions = {p: run("dpkg-query", "-W", "-f=${Version}", p) or None for p in packages}
-    dirty = run("git", "status", "--porcelain", "--untracked-files=no")
+    dirty = run("git", "status", "--porcelain", "--untracked-files=no", "--", ".",
+                *[f":(exclude){path}" for path in args.outputs])
     info = {
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
         "command": args.command,
