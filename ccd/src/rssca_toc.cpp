@@ -1,6 +1,8 @@
 // RSS-CA-ToC: options and the method object; the search itself is in toc_search.cpp.
 #include "ccd/rssca_toc.h"
 
+#include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 #include "ccd/method_settings.h"
@@ -18,6 +20,7 @@ RssCaTocOptions rssca_toc_options(const MethodSettings& settings) {
     else if (key == "plane_bound") o.plane_bound = setting_switch(m, key, value);
     else if (key == "split_ratio") o.split_ratio = setting_number(m, key, value, 0.0, 1e3);
     else if (key == "contact_margin") o.contact_margin = setting_number(m, key, value, 0.0, 0.999);
+    else if (key == "memory_budget") o.memory_budget = setting_number(m, key, value, 0.0, 1e9);
     else if (key == "max_evaluations") o.max_evaluations = static_cast<std::int64_t>(setting_number(m, key, value, 1.0, 1e12));
     else if (key == "leaf_size") o.bvh.max_leaf_triangles = static_cast<int>(setting_number(m, key, value, 1.0, 64.0));
     else throw std::invalid_argument("unknown rssca-toc setting '" + key + "'");
@@ -28,7 +31,15 @@ RssCaTocOptions rssca_toc_options(const MethodSettings& settings) {
 RssCaToc::RssCaToc(const Mesh& moving, const Mesh& fixed, const RssCaTocOptions& options)
     : moving_(std::make_shared<RssBvh>(moving, options.bvh)),
       fixed_(&moving == &fixed ? moving_ : std::make_shared<RssBvh>(fixed, options.bvh)),
-      options_(options) {}
+      options_(options) {
+  // Each waiting pair costs its heap entry and, at most, a quarter of a front entry of the
+  // features query (which starts from the root when more would be needed).
+  const double left = options.memory_budget * static_cast<double>(moving.triangle_count()) -
+                      static_cast<double>(moving_->memory_bytes());
+  max_waiting_ = options.memory_budget > 0.0
+                     ? static_cast<std::size_t>(std::max(16.0, left / (sizeof(TimedPair) + sizeof(FrontNode) / 4.0)))
+                     : std::numeric_limits<std::size_t>::max();
+}
 
 std::size_t RssCaToc::memory_bytes() const {
   return moving_->memory_bytes() + queue_.capacity() * sizeof(TimedPair) + stack_.capacity() * sizeof(EvaluatedPair) +

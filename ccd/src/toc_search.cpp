@@ -32,10 +32,12 @@ class TocSearch {
   };
 
   TocSearch(const RssBvh& moving, const RssBvh& fixed, const RssCaTocOptions& options, const LinearMotion& motion,
-            double threshold, std::vector<TimedPair>& queue, std::vector<Evaluated>& stack, CcdResult& result)
+            double threshold, std::vector<TimedPair>& queue, std::size_t max_waiting, std::vector<Evaluated>& stack,
+            CcdResult& result)
       : a_(moving), b_(fixed), options_(options), motion_(motion),
         velocity_{motion.linear_velocity(), motion.angular_velocity()}, threshold_(threshold),
-        clearance_(options.contact_margin * threshold), queue_(queue), stack_(stack), result_(result) {}
+        clearance_(options.contact_margin * threshold), queue_(queue), max_waiting_(max_waiting), stack_(stack),
+        result_(result) {}
 
   // The earliest time at which a triangle pair is within the threshold, every pair having
   // kept the clearance before it; false when there is none in [0, 1] (or the search gave up).
@@ -44,6 +46,7 @@ class TocSearch {
     queue_.push_back({start, round_down(start), 0.0f, 0, 0});
     QueryStats& stats = result_.stats;
     while (!queue_.empty()) {
+      if (queue_.size() > max_waiting_ - max_waiting_ / 4) restart();
       std::pop_heap(queue_.begin(), queue_.end(), Later{});
       const TimedPair next = queue_.back();
       queue_.pop_back();
@@ -85,22 +88,49 @@ class TocSearch {
   // threshold to the end), so a distance query from this front finds the closest pair.
   void remaining_front(double cutoff, FrontList& front) const {
     front.clear();
+    // More than a quarter of the heap's room would be needed: the root pair covers it all.
+    const std::size_t max_entries = std::max<std::size_t>(16, max_waiting_ / 4);
+    bool overflow = false;
     auto add = [&](std::int32_t a, std::int32_t b, double distance, double time) {
+      if (overflow) return;
       const bool triangles = a < 0;
       const float radius_a = triangles ? round_up(slot_radius_bound(a_, ~a)) : a_.node(a).radius_bound;
       if (distance - motion_bound_undirected(velocity_, radius_a) * (now_ - time) > cutoff) return;
+      if (front.size() == max_entries) {
+        overflow = true;
+        return;
+      }
+      if (front.size() == front.capacity()) front.reserve(std::min(max_entries, std::max<std::size_t>(16, 2 * front.size())));
       front.push_back({triangles ? ~a : a, b, triangles ? FrontNode::kTrianglePair : std::int16_t{0}, 0, radius_a,
                        distance, Vec3::Zero(), time});
     };
     for (const TimedPair& p : queue_) add(p.a, p.b, p.distance, p.evaluated);
     for (const Evaluated& e : stack_) add(e.a, e.b, e.bound.distance, now_);
+    if (overflow) {
+      front.clear();
+      front.push_back(root_front(a_).front());
+    }
   }
 
  private:
+  // Every waiting pair is clear until its time, none earlier than the heap's top, so the
+  // root pair at that time covers them all (ccd/README.md, "Memory"): the heap drops to one
+  // pair, once per time (again at the same time it would only rebuild the same heap).
+  void restart() {
+    const double earliest = queue_.front().time;
+    if (!(earliest > restarted_at_)) return;
+    restarted_at_ = earliest;
+    queue_.clear();
+    queue_.push_back({earliest, round_down(earliest), 0.0f, 0, 0});
+  }
+
   // Puts a pair to wait in the heap, grown by half its size when full (not doubled: the
-  // heap is the search's memory, and a query's peak is what it holds).
+  // heap is the search's memory, and a query's peak is what it holds), up to its room.
   void wait(const TimedPair& p) {
-    if (queue_.size() == queue_.capacity()) queue_.reserve(std::max<std::size_t>(64, queue_.size() + queue_.size() / 2));
+    if (queue_.size() == queue_.capacity()) {
+      const std::size_t grown = std::max<std::size_t>(64, queue_.size() + queue_.size() / 2);
+      queue_.reserve(queue_.size() < max_waiting_ ? std::min(grown, max_waiting_) : grown);
+    }
     queue_.push_back(p);
     std::push_heap(queue_.begin(), queue_.end(), Later{});
   }
@@ -202,9 +232,11 @@ class TocSearch {
   const double threshold_;
   const double clearance_;
   std::vector<TimedPair>& queue_;
+  const std::size_t max_waiting_;
   std::vector<Evaluated>& stack_;
   CcdResult& result_;
   double now_ = 0.0;
+  double restarted_at_ = -1.0;
   Pose pose_;
 };
 
@@ -222,7 +254,7 @@ CcdResult RssCaToc::query(const CcdQuery& query) {
     start = sphere_reach_time(motion.start.translation - fixed_->sphere_center(), motion.linear_velocity(), reach);
     if (start > 1.0) return result;
   }
-  TocSearch search(*moving_, *fixed_, options_, motion, query.threshold, queue_, stack_, result);
+  TocSearch search(*moving_, *fixed_, options_, motion, query.threshold, queue_, max_waiting_, stack_, result);
   double toc = 1.0;
   TocSearch::Contact contact;
   if (!search.run(start, &toc, &contact)) return result;

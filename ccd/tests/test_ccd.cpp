@@ -435,6 +435,12 @@ std::vector<MethodUnderTest> technique_variants() {
   t = {};
   t.plane_bound = false;
   v.push_back(rssca_toc_with("toc_no_plane_bound", t));
+  t = {};
+  t.memory_budget = 1e-9;  // room for 16 waiting pairs: the search restarts from the root again and again
+  v.push_back(rssca_toc_with("toc_memory_budget_tiny", t));
+  t = {};
+  t.memory_budget = 0.0;  // no limit
+  v.push_back(rssca_toc_with("toc_memory_budget_none", t));
   for (double ratio : {0.0, 0.03, 1.0, 4.0}) {
     t = {};
     t.split_ratio = ratio;
@@ -789,6 +795,7 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
                                                     {"center_bound", "false"},
                                                     {"exact_rss", "on"},
                                                     {"plane_bound", "off"},
+                                                    {"memory_budget", "80"},
                                                     {"split_ratio", "0.5"},
                                                     {"contact_margin", "0.99"},
                                                     {"leaf_size", "4"},
@@ -798,6 +805,7 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
   EXPECT_FALSE(o.center_bound);
   EXPECT_TRUE(o.exact_rss);
   EXPECT_FALSE(o.plane_bound);
+  EXPECT_EQ(o.memory_budget, 80.0);
   EXPECT_EQ(o.split_ratio, 0.5);
   EXPECT_EQ(o.contact_margin, 0.99);
   EXPECT_EQ(o.bvh.max_leaf_triangles, 4);
@@ -805,6 +813,26 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
   EXPECT_THROW(ccd::rssca_toc_options({{"no_such_key", "1"}}), std::invalid_argument);
   EXPECT_THROW(ccd::rssca_toc_options({{"split_ratio", "-1"}}), std::invalid_argument);
   EXPECT_THROW(ccd::rssca_toc_options({{"contact_margin", "1"}}), std::invalid_argument);
+}
+
+TEST(RssCaTocInterface, MemoryBudgetBoundsTheHeap) {
+  // A budget that leaves room for 16 waiting pairs: the search restarts from the root
+  // instead of growing the heap (its answers checked by Options/TechniqueOff), so it holds
+  // less than the unbounded search on the same queries.
+  const Mesh moving = small_torus(), fixed = small_soup();
+  RssCaTocOptions tiny, unbounded;
+  tiny.memory_budget = 1e-9;
+  unbounded.memory_budget = 0.0;
+  ccd::RssCaToc a(moving, fixed, tiny), b(moving, fixed, unbounded);
+  int same = 0, contacts = 0;
+  for (const CcdQuery& q : shoot_queries(20, 40)) {
+    const CcdResult ra = a.query(q), rb = b.query(q);
+    contacts += rb.collide;
+    same += ra.stats.bv_tests == rb.stats.bv_tests;
+  }
+  EXPECT_GT(contacts, 5);
+  EXPECT_LT(same, 40) << "no query restarted: the budget was never reached";
+  EXPECT_LT(a.memory_bytes(), b.memory_bytes());
 }
 
 TEST(RssCaTocInterface, RejectsABadThresholdAndReportsGivingUp) {

@@ -37,11 +37,16 @@ struct RssCaTocOptions {
   // stepped over (ccd/README.md).
   double contact_margin = 0.9;
   std::int64_t max_evaluations = 200000000;  // pair evaluations per query; beyond: iteration_limit
+  // Bytes a triangle of the moving model the method may hold, hierarchy included (0: no
+  // limit; 120 as RSS-CA's fronts). The waiting pairs get what the hierarchy leaves; when
+  // they fill it the search starts again from the root pair at the earliest waiting time
+  // (ccd/README.md, "Memory"): a cap against runaway heaps, not a setting to run at.
+  double memory_budget = 120.0;
   BvhOptions bvh;
 };
 
 // Reads "key=value" settings (stage1, directional, center_bound, exact_rss, plane_bound, split_ratio,
-// contact_margin, max_evaluations, leaf_size); throws std::invalid_argument naming an
+// contact_margin, max_evaluations, memory_budget, leaf_size); throws std::invalid_argument naming an
 // unknown key or a bad value.
 RssCaTocOptions rssca_toc_options(const MethodSettings& settings);
 
@@ -86,6 +91,7 @@ class RssCaToc final : public CcdMethod {
   RssCaTocOptions options_;
   // Kept between queries so a warm query allocates nothing.
   std::vector<TimedPair> queue_;  // a binary heap, earliest time on top
+  std::size_t max_waiting_ = 0;   // pairs the heap may hold, from options_.memory_budget
   std::vector<EvaluatedPair> stack_;  // pairs looked at within one time
   // The closest-features query at the contact time: where it starts, and its stopping
   // front, which it is told not to keep (always empty).
