@@ -76,6 +76,7 @@ SWEEPS = {
         ("center_bound=off", ["center_bound=off"]),
         ("exact_rss=on", ["exact_rss=on"]),
         ("plane_bound=off", ["plane_bound=off"]),
+        ("memory_budget=100", ["memory_budget=100"]),
         ("split_ratio=0.01", ["split_ratio=0.01"]),
         ("split_ratio=0.1", ["split_ratio=0.1"]),
         ("split_ratio=0.3", ["split_ratio=0.3"]),
