@@ -51,7 +51,8 @@ ApproachBound::ApproachBound(const RelativeVelocity& velocity, const Vec3& norma
 double ApproachBound::step(double room) const {
   constexpr double kNever = std::numeric_limits<double>::infinity();
   const double directional = rate_ > 0.0 ? room / rate_ : kNever;
-  if (!about_center_) return directional;
+  // alpha s + beta s^2 >= alpha s: with alpha >= rate the centre's step is never the longer.
+  if (!about_center_ || alpha_ >= rate_) return directional;
   // alpha s + beta s^2 = room: the positive root, in the form that does not cancel.
   const double centered = beta_ == 0.0 ? (alpha_ > 0.0 ? room / alpha_ : kNever)
                                        : 2.0 * room / (alpha_ + std::sqrt(alpha_ * alpha_ + 4.0 * beta_ * room));

@@ -5,22 +5,29 @@
 
 namespace ccd {
 
-ClosestPoints node_pair_bound(const RssNode& na, const RssNode& nb, const Pose& a_to_b, double cutoff, bool exact,
-                              Vec3* center_a) {
-  const Vec3 ca = a_to_b.apply(Vec3(na.center[0], na.center[1], na.center[2]));
-  if (center_a != nullptr) *center_a = ca;
-  const Vec3 cb(nb.center[0], nb.center[1], nb.center[2]);
-  const double ra = na.sphere_radius(), rb = nb.sphere_radius();
-  const Vec3 between = cb - ca;
+PlacedNode::PlacedNode(const RssNode& n, const Pose* pose)
+    : node_(&n), pose_(pose), center_(n.center[0], n.center[1], n.center[2]), sphere_radius_(n.sphere_radius()) {
+  if (pose != nullptr) center_ = pose->apply(center_);
+}
+
+void PlacedNode::place_axes() {
+  axes_ = pose_ != nullptr ? Mat3(pose_->rotation * node_->axes()) : node_->axes();
+  has_axes_ = true;
+}
+
+ClosestPoints node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, double cutoff, bool exact) {
+  const Vec3& ca = a.center();
+  const double ra = a.sphere_radius(), rb = b.sphere_radius();
+  const Vec3 between = b.center() - ca;
   const double sphere_reach = cutoff + ra + rb;
   if (between.squaredNorm() > sphere_reach * sphere_reach) {
     const double length = between.norm();
     return slab_bound(ca, between / length, length - ra - rb, ra);
   }
-  // The axes alone for the gaps (the corner only for the exact distance), rebuilt as
-  // RssNode::rss() does, so the stored radius holds.
-  const Mat3 axes_a = a_to_b.rotation * na.axes();
-  const Mat3 axes_b = nb.axes();
+  const RssNode& na = a.node();
+  const RssNode& nb = b.node();
+  const Mat3& axes_a = a.axes();
+  const Mat3& axes_b = b.axes();
   // The separating-axis test of two oriented boxes, for rectangles swept by spheres: along
   // a unit axis n a volume reaches half its rectangle's extent along n plus its radius from
   // its centre; along its own axes that is its half length (0 along its normal).
@@ -52,9 +59,7 @@ ClosestPoints node_pair_bound(const RssNode& na, const RssNode& nb, const Pose& 
     if (best_gap <= 0.0) return {0.0, ca, ca};  // overlapping slabs: no bound, no direction
     return slab_bound(ca, best_axis, best_gap, best_reach);
   }
-  const Rss a = na.rss().transformed(a_to_b.rotation, a_to_b.translation);
-  const Rss b = nb.rss();
-  return rss_distance(a, b);
+  return rss_distance(na.rss().transformed(a_to_b.rotation, a_to_b.translation), nb.rss());
 }
 
 ClosestPoints triangle_plane_bound(const Triangle& tri_a, const Triangle& tri_b, const Vec3& center_a) {

@@ -21,12 +21,44 @@ inline ClosestPoints slab_bound(const Vec3& from, const Vec3& n, double gap, dou
   return {gap, side_a, side_a + gap * n};
 }
 
-// Node `na` of the moving model (mapped by `a_to_b`) against node `nb` of the fixed one:
-// the distance of their bounding spheres, then the best gap along the six rectangle axes;
-// the exact RSS distance, the dearest, only when `exact` asks for it and the cheap bounds
-// do not already exceed `cutoff`. `center_a` receives na's centre in b's frame.
-ClosestPoints node_pair_bound(const RssNode& na, const RssNode& nb, const Pose& a_to_b, double cutoff, bool exact,
-                              Vec3* center_a = nullptr);
+// A node in the fixed model's frame at the time looked at: what the pair bound needs of it,
+// placed once for every pair it is in (RSS-CA-ToC's split pairs the node it keeps with both
+// children of the other). The axes, the dearer part, only when a pair needs them.
+class PlacedNode {
+ public:
+  // Node `n` of the moving model mapped by `pose`, or of the fixed model (`pose` null).
+  PlacedNode(const RssNode& n, const Pose* pose);
+  const RssNode& node() const { return *node_; }
+  const Vec3& center() const { return center_; }
+  double sphere_radius() const { return sphere_radius_; }  // RssNode::sphere_radius()
+  // Columns e0, e1, normal, rebuilt as RssNode::rss() does, so the stored radius holds.
+  const Mat3& axes() {
+    if (!has_axes_) place_axes();
+    return axes_;
+  }
+
+ private:
+  void place_axes();
+  const RssNode* node_;
+  const Pose* pose_;
+  Vec3 center_;
+  double sphere_radius_;
+  bool has_axes_ = false;
+  Mat3 axes_;
+};
+
+// Node `a` of the moving model against node `b` of the fixed one, both placed at one pose
+// `a_to_b`: the distance of their bounding spheres, then the best gap along the six
+// rectangle axes; the exact RSS distance, the dearest, only when `exact` asks for it and
+// the cheap bounds do not already exceed `cutoff`.
+ClosestPoints node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, double cutoff, bool exact);
+
+// The same for two nodes placed for this pair alone.
+inline ClosestPoints node_pair_bound(const RssNode& na, const RssNode& nb, const Pose& a_to_b, double cutoff,
+                                     bool exact) {
+  PlacedNode a(na, &a_to_b), b(nb, nullptr);
+  return node_pair_bound(a, b, a_to_b, cutoff, exact);
+}
 
 // Triangle `slot` of `bvh`, its vertices mapped by `pose`.
 inline Triangle slot_triangle_at(const RssBvh& bvh, std::int32_t slot, const Pose& pose) {

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "ccd/method_settings.h"
+#include "node_pair_bound.h"
 
 namespace ccd {
 
@@ -39,10 +40,16 @@ RssCaToc::RssCaToc(const Mesh& moving, const Mesh& fixed, const RssCaTocOptions&
   max_waiting_ = options.memory_budget > 0.0
                      ? static_cast<std::size_t>(std::max(16.0, left / (sizeof(TimedPair) + sizeof(FrontNode) / 4.0)))
                      : std::numeric_limits<std::size_t>::max();
+  // The root pair's two nodes and two more for each split on the depth-first path below
+  // it, one level of one tree each: reserved once, as it never holds more.
+  placed_.reserve(2 + 2 * static_cast<std::size_t>(moving_->depth() + fixed_->depth()));
 }
+
+RssCaToc::~RssCaToc() = default;
 
 std::size_t RssCaToc::memory_bytes() const {
   return moving_->memory_bytes() + queue_.capacity() * sizeof(TimedPair) + stack_.capacity() * sizeof(EvaluatedPair) +
+         placed_.capacity() * sizeof(PlacedNode) +
          (start_front_.capacity() + unused_front_.capacity()) * sizeof(FrontNode);
 }
 

@@ -33,11 +33,11 @@ class TocSearch {
 
   TocSearch(const RssBvh& moving, const RssBvh& fixed, const RssCaTocOptions& options, const LinearMotion& motion,
             double threshold, std::vector<TimedPair>& queue, std::size_t max_waiting, std::vector<Evaluated>& stack,
-            CcdResult& result)
+            std::vector<PlacedNode>& placed, CcdResult& result)
       : a_(moving), b_(fixed), options_(options), motion_(motion),
         velocity_{motion.linear_velocity(), motion.angular_velocity()}, threshold_(threshold),
         clearance_(options.contact_margin * threshold), queue_(queue), max_waiting_(max_waiting), stack_(stack),
-        result_(result) {}
+        placed_(placed), result_(result) {}
 
   // The earliest time at which a triangle pair is within the threshold, every pair having
   // kept the clearance before it; false when there is none in [0, 1] (or the search gave up).
@@ -56,7 +56,9 @@ class TocSearch {
       // Every pair below `next` is looked at now, at next.time: the earliest of all. Depth
       // first, the nearer child first, so a contact below is reached early.
       stack_.clear();
-      stack_.push_back(evaluate(next.a, next.b));
+      placed_.clear();
+      stack_.push_back(next.a < 0 ? triangle_pair(~next.a, next.b) : node_pair(next.a, place_a(next.a), next.b, place_b(next.b)));
+      stack_.back().placed_end = static_cast<std::int32_t>(placed_.size());
       while (!stack_.empty()) {
         if (stats.bv_tests + stats.tri_tests >= options_.max_evaluations) {
           result_.status = QueryStatus::iteration_limit;
@@ -64,6 +66,7 @@ class TocSearch {
         }
         const Evaluated e = stack_.back();
         stack_.pop_back();
+        placed_.erase(placed_.begin() + e.placed_end, placed_.end());  // the nodes of pairs already done
         if (e.bound.distance > e.split_distance) {
           advance(e);
         } else if (e.a < 0) {  // a triangle pair, exactly: within the threshold
@@ -74,7 +77,7 @@ class TocSearch {
           stack_.push_back(e);
           return true;
         } else {
-          split(e.a, e.b);
+          split(e);
         }
       }
     }
@@ -82,30 +85,38 @@ class TocSearch {
   }
 
   // What is left of the search at the contact time that can still be closer than
-  // `cutoff`: the pairs of the contact time itself, and each waiting pair whose bound when
-  // last evaluated, aged by eq. 3.5 to now, does not exceed it (FrontAging's argument).
-  // Every other triangle pair lies below a pair left out, or was dropped (farther than the
-  // threshold to the end), so a distance query from this front finds the closest pair.
+  // `cutoff`: the pairs of the contact time itself, and each waiting pair whose bound at
+  // now, from the certificate of its own step, does not exceed it. A pair evaluated at `e`
+  // with bound d and put to wait until T had a step over which the gain of its bound,
+  // g(s) (linear, or alpha s + beta s^2 with beta >= 0: convex, g(0) = 0), stays within
+  // d - c; by convexity g(now - e) <= (now - e) / (T - e) * (d - c), so the pair is at least
+  // d - (d - c) (now - e) / (T - e) apart now (ccd/README.md, "RSS-CA-ToC"). Every other
+  // triangle pair lies below a pair left out, or was dropped (farther than the threshold
+  // to the end), so a distance query from this front finds the closest pair.
   void remaining_front(double cutoff, FrontList& front) const {
     front.clear();
     // More than a quarter of the heap's room would be needed: the root pair covers it all.
     const std::size_t max_entries = std::max<std::size_t>(16, max_waiting_ / 4);
     bool overflow = false;
-    auto add = [&](std::int32_t a, std::int32_t b, double distance, double time) {
-      if (overflow) return;
-      const bool triangles = a < 0;
-      const float radius_a = triangles ? round_up(slot_radius_bound(a_, ~a)) : a_.node(a).radius_bound;
-      if (distance - motion_bound_undirected(velocity_, radius_a) * (now_ - time) > cutoff) return;
+    auto add = [&](std::int32_t a, std::int32_t b, double bound_now) {
+      if (overflow || bound_now > cutoff) return;
       if (front.size() == max_entries) {
         overflow = true;
         return;
       }
       if (front.size() == front.capacity()) front.reserve(std::min(max_entries, std::max<std::size_t>(16, 2 * front.size())));
-      front.push_back({triangles ? ~a : a, b, triangles ? FrontNode::kTrianglePair : std::int16_t{0}, 0, radius_a,
-                       distance, Vec3::Zero(), time});
+      const bool triangles = a < 0;
+      front.push_back({triangles ? ~a : a, b, triangles ? FrontNode::kTrianglePair : std::int16_t{0}, 0, 0.0f,
+                       bound_now, Vec3::Zero(), now_});
     };
-    for (const TimedPair& p : queue_) add(p.a, p.b, p.distance, p.evaluated);
-    for (const Evaluated& e : stack_) add(e.a, e.b, e.bound.distance, now_);
+    for (const TimedPair& p : queue_) {
+      // Rounded down, `evaluated` and `distance` only lower the bound; a pair put to wait at
+      // t = 1 had a step at least that long. A restart's root pair (distance 0) is taken.
+      const double d = p.distance;
+      const bool aged = d > cutoff && now_ > p.evaluated;  // then p.time >= now_ > p.evaluated
+      add(p.a, p.b, aged ? d - (d - clearance_) * (now_ - p.evaluated) / (p.time - p.evaluated) : d);
+    }
+    for (const Evaluated& e : stack_) add(e.a, e.b, e.bound.distance);
     if (overflow) {
       front.clear();
       front.push_back(root_front(a_).front());
@@ -135,17 +146,25 @@ class TocSearch {
     std::push_heap(queue_.begin(), queue_.end(), Later{});
   }
 
-  Evaluated evaluate(std::int32_t a, std::int32_t b) {
-    return a < 0 ? triangle_pair(~a, b) : node_pair(a, b);
+  // Places node `i` of the moving (fixed) model at the time looked at; returns its index
+  // in placed_.
+  std::int32_t place_a(std::int32_t i) {
+    placed_.emplace_back(a_.node(i), &pose_);
+    return static_cast<std::int32_t>(placed_.size() - 1);
+  }
+  std::int32_t place_b(std::int32_t i) {
+    placed_.emplace_back(b_.node(i), nullptr);
+    return static_cast<std::int32_t>(placed_.size() - 1);
   }
 
-  Evaluated node_pair(std::int32_t ia, std::int32_t ib) {
+  // Nodes ia and ib, placed at placed_[pa] and placed_[pb].
+  Evaluated node_pair(std::int32_t ia, std::int32_t pa, std::int32_t ib, std::int32_t pb) {
     ++result_.stats.bv_tests;
-    const RssNode& na = a_.node(ia);
-    const RssNode& nb = b_.node(ib);
-    Evaluated e{ia, ib, {}, Vec3::Zero(), na.sphere_radius(), na.radius_bound,
+    PlacedNode& na = placed_[static_cast<std::size_t>(pa)];
+    PlacedNode& nb = placed_[static_cast<std::size_t>(pb)];
+    Evaluated e{ia, ib, pa, pb, 0, {}, na.center(), na.sphere_radius(), na.node().radius_bound,
                 std::max(threshold_, options_.split_ratio * (na.sphere_radius() + nb.sphere_radius()))};
-    e.bound = node_pair_bound(na, nb, pose_, e.split_distance, options_.exact_rss, &e.center_a);
+    e.bound = node_pair_bound(na, nb, pose_, e.split_distance, options_.exact_rss);
     return e;
   }
 
@@ -154,7 +173,7 @@ class TocSearch {
   Evaluated triangle_pair(std::int32_t sa, std::int32_t sb) {
     const Triangle tri_a = slot_triangle_at(a_, sa, pose_);
     const Triangle tri_b = slot_triangle_of(b_, sb);
-    Evaluated e{~sa, sb, {}, Vec3::Zero(), 0.0, slot_radius_bound(a_, sa), 0.0};
+    Evaluated e{~sa, sb, -1, -1, 0, {}, Vec3::Zero(), 0.0, slot_radius_bound(a_, sa), 0.0};
     Vec3 center_b;
     double rb;
     triangle_sphere(tri_a, &e.center_a, &e.radius);
@@ -180,9 +199,10 @@ class TocSearch {
 
   // Evaluates a close pair's children now: the far ones advanced at once, the close ones
   // stacked, the nearer on top.
-  void split(std::int32_t ia, std::int32_t ib) {
-    const RssNode& na = a_.node(ia);
-    const RssNode& nb = b_.node(ib);
+  // The node kept is paired with both children of the other as it was placed for e.
+  void split(const Evaluated& e) {
+    const RssNode& na = a_.node(e.a);
+    const RssNode& nb = b_.node(e.b);
     if (na.is_leaf() && nb.is_leaf()) {  // the BVTT's leaves: one triangle pair each
       for (std::int32_t sa = na.first(); sa < na.first() + na.count(); ++sa)
         for (std::int32_t sb = nb.first(); sb < nb.first() + nb.count(); ++sb) look_at(triangle_pair(sa, sb));
@@ -190,22 +210,36 @@ class TocSearch {
     }
     // Split the larger volume (as PQP).
     const bool split_a = !na.is_leaf() && (nb.is_leaf() || node_size(na) >= node_size(nb));
-    Evaluated first = split_a ? node_pair(na.first(), ib) : node_pair(ia, nb.first());
-    Evaluated second = split_a ? node_pair(na.first() + 1, ib) : node_pair(ia, nb.first() + 1);
+    Evaluated first, second;
+    if (split_a) {
+      const std::int32_t c = na.first();
+      const std::int32_t p0 = place_a(c), p1 = place_a(c + 1);
+      first = node_pair(c, p0, e.b, e.placed_b);
+      second = node_pair(c + 1, p1, e.b, e.placed_b);
+    } else {
+      const std::int32_t c = nb.first();
+      const std::int32_t p0 = place_b(c), p1 = place_b(c + 1);
+      first = node_pair(e.a, e.placed_a, c, p0);
+      second = node_pair(e.a, e.placed_a, c + 1, p1);
+    }
     if (first.bound.distance < second.bound.distance) std::swap(first, second);
     look_at(first);
     look_at(second);
   }
 
-  void look_at(const Evaluated& e) {
-    if (e.bound.distance > e.split_distance) advance(e);
-    else stack_.push_back(e);
+  void look_at(Evaluated e) {
+    if (e.bound.distance > e.split_distance) {
+      advance(e);
+    } else {
+      e.placed_end = static_cast<std::int32_t>(placed_.size());
+      stack_.push_back(e);
+    }
   }
 
   // Queues a pair farther apart than the threshold at the end of its conservative step.
   void advance(const Evaluated& e) {
     if (now_ >= 1.0) return;  // t = 1 evaluated: farther than the threshold at the end
-    const Vec3 n = (e.bound.point_b - e.bound.point_a) / e.bound.distance;
+    const Vec3 n = (e.bound.point_b - e.bound.point_a) * (1.0 / e.bound.distance);
     const ApproachBound approach =
         !options_.directional  ? ApproachBound::undirected(velocity_, e.radius_bound)
         : options_.center_bound ? ApproachBound(velocity_, n, e.radius_bound, e.center_a - pose_.translation, e.radius)
@@ -234,6 +268,7 @@ class TocSearch {
   std::vector<TimedPair>& queue_;
   const std::size_t max_waiting_;
   std::vector<Evaluated>& stack_;
+  std::vector<PlacedNode>& placed_;
   CcdResult& result_;
   double now_ = 0.0;
   double restarted_at_ = -1.0;
@@ -254,7 +289,7 @@ CcdResult RssCaToc::query(const CcdQuery& query) {
     start = sphere_reach_time(motion.start.translation - fixed_->sphere_center(), motion.linear_velocity(), reach);
     if (start > 1.0) return result;
   }
-  TocSearch search(*moving_, *fixed_, options_, motion, query.threshold, queue_, max_waiting_, stack_, result);
+  TocSearch search(*moving_, *fixed_, options_, motion, query.threshold, queue_, max_waiting_, stack_, placed_, result);
   double toc = 1.0;
   TocSearch::Contact contact;
   if (!search.run(start, &toc, &contact)) return result;

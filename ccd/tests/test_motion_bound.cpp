@@ -141,6 +141,29 @@ TEST(MotionBound, ApproachBoundAboutACentreHolds) {
   }
 }
 
+TEST(MotionBound, ApproachBoundStepOfAFractionOfTheRoomIsAtLeastThatFraction) {
+  // RSS-CA-ToC's features query ages a waiting pair by interpolating its own step: a
+  // gain bound convex in time (linear, or alpha s + beta s^2 with beta >= 0) reaches a
+  // fraction of the room in no less than that fraction of the step.
+  std::mt19937 rng(15);
+  for (int i = 0; i < 200; ++i) {
+    const LinearMotion m = random_motion(rng);
+    const double t = uniform(rng, 0.0, 1.0);
+    const Vec3 c = random_point_within(rng, uniform(rng, 0.0, 70.0));
+    const double radius = uniform(rng, 0.0, 10.0);
+    const Vec3 n = random_unit_vector(rng);
+    const ccd::ApproachBound bound(velocity_of(m), n, c.norm() + radius, m.at(t).apply(c) - m.at(t).translation,
+                                   radius);
+    const double room = uniform(rng, 1e-4, 20.0);
+    const double step = bound.step(room);
+    if (!std::isfinite(step)) continue;
+    for (int j = 1; j < 10; ++j) {
+      const double fraction = j / 10.0;
+      EXPECT_GE(bound.step(fraction * room), fraction * step * (1.0 - 1e-12)) << describe(m);
+    }
+  }
+}
+
 TEST(MotionBound, BoundsHoldInTheFixedModelFrame) {
   // The stages bound the relative motion: the moving model seen from a rotated fixed model.
   std::mt19937 rng(13);

@@ -21,6 +21,8 @@
 
 namespace ccd {
 
+class PlacedNode;  // node_pair_bound.h
+
 // Every addition over RSS-CA can be switched off, for the ablation.
 struct RssCaTocOptions {
   bool sphere_stage = true;    // the search starts when the bounding spheres come within reach (thesis 3.3)
@@ -54,6 +56,7 @@ class RssCaToc final : public CcdMethod {
  public:
   // The two models may be the same mesh object: then one hierarchy serves both.
   RssCaToc(const Mesh& moving, const Mesh& fixed, const RssCaTocOptions& options = {});
+  ~RssCaToc() override;
 
   CcdResult query(const CcdQuery& query) override;
   std::size_t memory_bytes() const override;
@@ -77,6 +80,9 @@ class RssCaToc final : public CcdMethod {
   // model origin.
   struct EvaluatedPair {
     std::int32_t a, b;  // as TimedPair
+    // A node pair's two nodes in the placed-node stack (node_pair_bound.h), and that
+    // stack's size when the pair was pushed: what it placed after is its descendants'.
+    std::int32_t placed_a, placed_b, placed_end;
     ClosestPoints bound;
     Vec3 center_a;
     double radius, radius_bound;
@@ -93,6 +99,7 @@ class RssCaToc final : public CcdMethod {
   std::vector<TimedPair> queue_;  // a binary heap, earliest time on top
   std::size_t max_waiting_ = 0;   // pairs the heap may hold, from options_.memory_budget
   std::vector<EvaluatedPair> stack_;  // pairs looked at within one time
+  std::vector<PlacedNode> placed_;    // the nodes of the stack's pairs, placed at that time
   // The closest-features query at the contact time: where it starts, and its stopping
   // front, which it is told not to keep (always empty).
   FrontList start_front_, unused_front_;
