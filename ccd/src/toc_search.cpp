@@ -244,16 +244,11 @@ class TocSearch {
         !options_.directional  ? ApproachBound::undirected(velocity_, e.radius_bound)
         : options_.center_bound ? ApproachBound(velocity_, n, e.radius_bound, e.center_a - pose_.translation, e.radius)
                                 : ApproachBound(velocity_, n, e.radius_bound);
+    // Farther than the threshold to the end (the test without the step's root): dropped.
+    if (approach.stays_within(e.bound.distance - threshold_, 1.0 - now_)) return;
+    // Else clear of the clearance until its step ends, or evaluated at t = 1.
     const double next = now_ + approach.step(e.bound.distance - clearance_);
-    const float evaluated = round_down(now_), distance = round_down(e.bound.distance);
-    if (next < 1.0) {
-      wait({next, evaluated, distance, e.a, e.b});
-      return;
-    }
-    // Clear of the clearance to the end; evaluated at t = 1 unless it cannot even reach
-    // the threshold by then.
-    if (now_ + approach.step(e.bound.distance - threshold_) >= 1.0) return;
-    wait({1.0, evaluated, distance, e.a, e.b});
+    wait({std::min(next, 1.0), round_down(now_), round_down(e.bound.distance), e.a, e.b});
   }
 
   static double node_size(const RssNode& n) { return n.length[0] + n.length[1] + 2.0f * n.radius; }

@@ -131,6 +131,10 @@ TEST(MotionBound, ApproachBoundAboutACentreHolds) {
       const double room = uniform(rng, 0.0, 20.0) * (j % 3 == 0 ? 1e-3 : 1.0);
       const double step = about_center.step(room);
       EXPECT_GE(step, directional.step(room)) << "the larger of the two safe steps";
+      if (std::isfinite(step) && step > 0.0) {  // stays_within is step(room) >= duration
+        EXPECT_TRUE(about_center.stays_within(room, step * (1.0 - 1e-9)));
+        EXPECT_FALSE(about_center.stays_within(room, step * (1.0 + 1e-9)));
+      }
       for (int k = 0; k < 20; ++k) {
         const Vec3 x = c + random_point_within(rng, radius);
         const double s = std::min(1.0 - t, step) * uniform(rng, 0.0, 1.0);

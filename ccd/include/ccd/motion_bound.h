@@ -45,6 +45,11 @@ class ApproachBound {
                 double radius);
   // The time the gain takes to reach `room`; infinity when the side cannot close in.
   double step(double room) const;
+  // Whether the gain over `duration` stays within `room`, by either bound: step(room) >=
+  // duration, up to rounding, without the root.
+  bool stays_within(double room, double duration) const {
+    return rate_ * duration <= room || (about_center_ && (alpha_ + beta_ * duration) * duration <= room);
+  }
 
  private:
   explicit ApproachBound(double rate) : rate_(rate) {}
