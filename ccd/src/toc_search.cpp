@@ -113,8 +113,14 @@ class TocSearch {
       // Rounded down, `evaluated` and `distance` only lower the bound; a pair put to wait at
       // t = 1 had a step at least that long. A restart's root pair (distance 0) is taken.
       const double d = p.distance;
-      const bool aged = d > cutoff && now_ > p.evaluated;  // then p.time >= now_ > p.evaluated
-      add(p.a, p.b, aged ? d - (d - clearance_) * (now_ - p.evaluated) / (p.time - p.evaluated) : d);
+      if (!(d > cutoff && now_ > p.evaluated)) {  // else p.time >= now_ > p.evaluated
+        add(p.a, p.b, d);
+      } else if (options_.step_aging) {
+        add(p.a, p.b, d - (d - clearance_) * (now_ - p.evaluated) / (p.time - p.evaluated));
+      } else {  // eq. 3.5 over the wait (FrontAging's argument)
+        const float radius_a = p.a < 0 ? round_up(slot_radius_bound(a_, ~p.a)) : a_.node(p.a).radius_bound;
+        add(p.a, p.b, d - motion_bound_undirected(velocity_, radius_a) * (now_ - p.evaluated));
+      }
     }
     for (const Evaluated& e : stack_) add(e.a, e.b, e.bound.distance);
     if (overflow) {

@@ -436,6 +436,9 @@ std::vector<MethodUnderTest> technique_variants() {
   t.plane_bound = false;
   v.push_back(rssca_toc_with("toc_no_plane_bound", t));
   t = {};
+  t.step_aging = false;
+  v.push_back(rssca_toc_with("toc_no_step_aging", t));
+  t = {};
   t.memory_budget = 1e-9;  // room for 16 waiting pairs: the search restarts from the root again and again
   v.push_back(rssca_toc_with("toc_memory_budget_tiny", t));
   t = {};
@@ -457,7 +460,7 @@ std::vector<MethodUnderTest> technique_variants() {
   t.bvh.max_leaf_triangles = 1;
   v.push_back(rssca_toc_with("toc_leaf_size_1", t));
   t = {};
-  t.sphere_stage = t.directional = t.center_bound = t.exact_rss = t.plane_bound = false;
+  t.sphere_stage = t.directional = t.center_bound = t.exact_rss = t.plane_bound = t.step_aging = false;
   v.push_back(rssca_toc_with("toc_everything_off", t));
   return v;
 }
@@ -795,6 +798,7 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
                                                     {"center_bound", "false"},
                                                     {"exact_rss", "on"},
                                                     {"plane_bound", "off"},
+                                                    {"step_aging", "off"},
                                                     {"memory_budget", "80"},
                                                     {"split_ratio", "0.5"},
                                                     {"contact_margin", "0.99"},
@@ -805,6 +809,7 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
   EXPECT_FALSE(o.center_bound);
   EXPECT_TRUE(o.exact_rss);
   EXPECT_FALSE(o.plane_bound);
+  EXPECT_FALSE(o.step_aging);
   EXPECT_EQ(o.memory_budget, 80.0);
   EXPECT_EQ(o.split_ratio, 0.5);
   EXPECT_EQ(o.contact_margin, 0.99);

@@ -30,6 +30,9 @@ struct RssCaTocOptions {
   bool center_bound = true;    // also the bound about the moving side's own centre (motion_bound.h)
   bool exact_rss = false;      // the exact RSS distance where the cheap bounds would split a pair
   bool plane_bound = true;     // a close triangle pair's planes as separating axes before its exact distance
+  // The features query starts from the waiting pairs that may be closer than the contact,
+  // each judged by its own step's certificate; off: by eq. 3.5 over its whole wait.
+  bool step_aging = true;
   // A pair closer than split_ratio * (the sum of its two bounding-sphere radii) is split,
   // a farther one advanced: far from each other, two children are no closer than their
   // parents, so splitting would only double the work.
@@ -47,7 +50,7 @@ struct RssCaTocOptions {
   BvhOptions bvh;
 };
 
-// Reads "key=value" settings (stage1, directional, center_bound, exact_rss, plane_bound, split_ratio,
+// Reads "key=value" settings (stage1, directional, center_bound, exact_rss, plane_bound, step_aging, split_ratio,
 // contact_margin, max_evaluations, memory_budget, leaf_size); throws std::invalid_argument naming an
 // unknown key or a bad value.
 RssCaTocOptions rssca_toc_options(const MethodSettings& settings);
