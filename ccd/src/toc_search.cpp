@@ -57,8 +57,7 @@ class TocSearch {
       // first, the nearer child first, so a contact below is reached early.
       stack_.clear();
       placed_.clear();
-      stack_.push_back(next.a < 0 ? triangle_pair(~next.a, next.b) : node_pair(next.a, place_a(next.a), next.b, place_b(next.b)));
-      stack_.back().placed_end = static_cast<std::int32_t>(placed_.size());
+      stack(next.a < 0 ? triangle_pair(~next.a, next.b) : node_pair(next.a, place_a(next.a), next.b, place_b(next.b)));
       while (!stack_.empty()) {
         if (stats.bv_tests + stats.tri_tests >= options_.max_evaluations) {
           result_.status = QueryStatus::iteration_limit;
@@ -204,8 +203,8 @@ class TocSearch {
   }
 
   // Evaluates a close pair's children now: the far ones advanced at once, the close ones
-  // stacked, the nearer on top.
-  // The node kept is paired with both children of the other as it was placed for e.
+  // stacked, the nearer on top. The node kept is paired, as placed for e, with both
+  // children of the other.
   void split(const Evaluated& e) {
     const RssNode& na = a_.node(e.a);
     const RssNode& nb = b_.node(e.b);
@@ -233,13 +232,15 @@ class TocSearch {
     look_at(second);
   }
 
-  void look_at(Evaluated e) {
-    if (e.bound.distance > e.split_distance) {
-      advance(e);
-    } else {
-      e.placed_end = static_cast<std::int32_t>(placed_.size());
-      stack_.push_back(e);
-    }
+  void look_at(const Evaluated& e) {
+    if (e.bound.distance > e.split_distance) advance(e);
+    else stack(e);
+  }
+
+  // Pushes a pair to be looked at within this time, with the placed nodes' stack size.
+  void stack(Evaluated e) {
+    e.placed_end = static_cast<std::int32_t>(placed_.size());
+    stack_.push_back(e);
   }
 
   // Queues a pair farther apart than the threshold at the end of its conservative step.
