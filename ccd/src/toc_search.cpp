@@ -19,11 +19,6 @@ constexpr double kNever = std::numeric_limits<double>::infinity();
 using TimedPair = RssCaToc::TimedPair;
 using Evaluated = RssCaToc::EvaluatedPair;
 
-// The earliest time on top of the heap (a function object, so the heap's code inlines it).
-struct Later {
-  bool operator()(const TimedPair& p, const TimedPair& q) const { return p.time > q.time; }
-};
-
 class TocSearch {
  public:
   struct Contact {
@@ -47,9 +42,7 @@ class TocSearch {
     QueryStats& stats = result_.stats;
     while (!queue_.empty()) {
       if (queue_.size() > max_waiting_ - max_waiting_ / 4) restart();
-      std::pop_heap(queue_.begin(), queue_.end(), Later{});
-      const TimedPair next = queue_.back();
-      queue_.pop_back();
+      const TimedPair next = pop_earliest();
       ++stats.iterations[2];
       now_ = next.time;
       pose_ = motion_.at(now_);
@@ -63,20 +56,21 @@ class TocSearch {
           result_.status = QueryStatus::iteration_limit;
           return false;
         }
-        const Evaluated e = stack_.back();
-        stack_.pop_back();
+        const Evaluated& e = stack_.back();
         placed_.erase(placed_.begin() + e.placed_end, placed_.end());  // the nodes of pairs already done
         if (e.bound.distance > e.split_distance) {
           advance(e);
+          stack_.pop_back();
         } else if (e.a < 0) {  // a triangle pair, exactly: within the threshold
           contact->slot_a = ~e.a;
           contact->slot_b = e.b;
           contact->points = e.bound;
           *toc = now_;
-          stack_.push_back(e);
           return true;
         } else {
-          split(e);
+          const std::int32_t a = e.a, b = e.b, placed_a = e.placed_a, placed_b = e.placed_b;
+          stack_.pop_back();
+          split(a, placed_a, b, placed_b);
         }
       }
     }
@@ -147,8 +141,44 @@ class TocSearch {
       const std::size_t grown = std::max<std::size_t>(64, queue_.size() + queue_.size() / 2);
       queue_.reserve(queue_.size() < max_waiting_ ? std::min(grown, max_waiting_) : grown);
     }
-    queue_.push_back(p);
-    std::push_heap(queue_.begin(), queue_.end(), Later{});
+    queue_.emplace_back();
+    sift_up(queue_.size() - 1, p);
+  }
+
+  // The heap's two operations, written out so a pair is copied once into its slot (through
+  // std::push_heap's temporary a query took 2-3% longer); the order is std::pop_heap's.
+  // Takes the earliest pair off the heap.
+  TimedPair pop_earliest() {
+    const TimedPair top = queue_.front();
+    const TimedPair last = queue_.back();
+    queue_.pop_back();
+    const std::size_t size = queue_.size();
+    if (size == 0) return top;
+    // The hole left at the root sinks along the earlier children to a leaf, where `last`
+    // goes in and rises to its place.
+    std::size_t hole = 0;
+    for (std::size_t child = 2; child < size; child = 2 * hole + 2) {
+      if (queue_[child].time > queue_[child - 1].time) --child;
+      queue_[hole] = queue_[child];
+      hole = child;
+    }
+    if (2 * hole + 1 == size - 1) {
+      queue_[hole] = queue_[size - 1];
+      hole = size - 1;
+    }
+    sift_up(hole, last);
+    return top;
+  }
+
+  // Puts `p` at `hole` of the heap or above it, moving the later pairs on its way down.
+  void sift_up(std::size_t hole, const TimedPair& p) {
+    while (hole > 0) {
+      const std::size_t parent = (hole - 1) / 2;
+      if (!(queue_[parent].time > p.time)) break;
+      queue_[hole] = queue_[parent];
+      hole = parent;
+    }
+    queue_[hole] = p;
   }
 
   // Places node `i` of the moving (fixed) model at the time looked at; returns its index
@@ -203,11 +233,11 @@ class TocSearch {
   }
 
   // Evaluates a close pair's children now: the far ones advanced at once, the close ones
-  // stacked, the nearer on top. The node kept is paired, as placed for e, with both
-  // children of the other.
-  void split(const Evaluated& e) {
-    const RssNode& na = a_.node(e.a);
-    const RssNode& nb = b_.node(e.b);
+  // stacked, the nearer on top. The node kept is paired, as placed, with both children of
+  // the other.
+  void split(std::int32_t ia, std::int32_t placed_a, std::int32_t ib, std::int32_t placed_b) {
+    const RssNode& na = a_.node(ia);
+    const RssNode& nb = b_.node(ib);
     if (na.is_leaf() && nb.is_leaf()) {  // the BVTT's leaves: one triangle pair each
       for (std::int32_t sa = na.first(); sa < na.first() + na.count(); ++sa)
         for (std::int32_t sb = nb.first(); sb < nb.first() + nb.count(); ++sb) look_at(triangle_pair(sa, sb));
@@ -215,21 +245,13 @@ class TocSearch {
     }
     // Split the larger volume (as PQP).
     const bool split_a = !na.is_leaf() && (nb.is_leaf() || node_size(na) >= node_size(nb));
-    Evaluated first, second;
-    if (split_a) {
-      const std::int32_t c = na.first();
-      const std::int32_t p0 = place_a(c), p1 = place_a(c + 1);
-      first = node_pair(c, p0, e.b, e.placed_b);
-      second = node_pair(c + 1, p1, e.b, e.placed_b);
-    } else {
-      const std::int32_t c = nb.first();
-      const std::int32_t p0 = place_b(c), p1 = place_b(c + 1);
-      first = node_pair(e.a, e.placed_a, c, p0);
-      second = node_pair(e.a, e.placed_a, c + 1, p1);
-    }
-    if (first.bound.distance < second.bound.distance) std::swap(first, second);
-    look_at(first);
-    look_at(second);
+    const std::int32_t c = split_a ? na.first() : nb.first();
+    const std::int32_t p0 = split_a ? place_a(c) : place_b(c), p1 = split_a ? place_a(c + 1) : place_b(c + 1);
+    const Evaluated first = split_a ? node_pair(c, p0, ib, placed_b) : node_pair(ia, placed_a, c, p0);
+    const Evaluated second = split_a ? node_pair(c + 1, p1, ib, placed_b) : node_pair(ia, placed_a, c + 1, p1);
+    const bool second_farther = first.bound.distance < second.bound.distance;
+    look_at(second_farther ? second : first);
+    look_at(second_farther ? first : second);
   }
 
   void look_at(const Evaluated& e) {
@@ -238,9 +260,9 @@ class TocSearch {
   }
 
   // Pushes a pair to be looked at within this time, with the placed nodes' stack size.
-  void stack(Evaluated e) {
-    e.placed_end = static_cast<std::int32_t>(placed_.size());
+  void stack(const Evaluated& e) {
     stack_.push_back(e);
+    stack_.back().placed_end = static_cast<std::int32_t>(placed_.size());
   }
 
   // Queues a pair farther apart than the threshold at the end of its conservative step.
