@@ -8,6 +8,21 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 # Release is what every reported figure is measured with (-O3, no asserts).
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# Link-time optimisation of Release builds: the searches' hottest calls cross files (the
+# pair and motion bounds, a node's axes); inlined, a query takes 3-6% less time, with the
+# same arithmetic (every per-frame answer and count checked equal). Recorded in machine.json.
+option(CCD_LTO "Link-time optimisation of Release builds" ON)
+set(CCD_LTO_IN_USE OFF CACHE INTERNAL "whether CCD_LTO applies")
+if(CCD_LTO)
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT ccd_lto_supported OUTPUT ccd_lto_error LANGUAGES CXX)
+  if(ccd_lto_supported)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
+    set(CCD_LTO_IN_USE ON CACHE INTERNAL "whether CCD_LTO applies")
+  else()
+    message(WARNING "CCD_LTO: link-time optimisation is not supported here, building without it: ${ccd_lto_error}")
+  endif()
+endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 option(CCD_BUILD_TESTS "Build the GoogleTest suites" ON)

@@ -71,7 +71,8 @@ def machine_macros(M, m):
     M["MachineOS"] = tex_text(m.get("os", "n/a"))
     M["MachineKernel"] = tex_text(m.get("kernel", "n/a"))
     M["MachineCompiler"] = tex_text(m.get("compiler", "n/a"))
-    M["MachineFlags"] = tex_text(m.get("cxx_flags_release", "n/a"))
+    lto = " with link-time optimisation" if m.get("link_time_optimisation") == "ON" else ""
+    M["MachineFlags"] = tex_text(m.get("cxx_flags_release", "n/a") + lto)
     M["MachineDate"] = tex_text(m.get("date", "n/a"))
     M["MachineCommit"] = tex_text(str(m.get("commit", "n/a"))[:10] + (" (modified)" if m.get("commit_dirty") else ""))
     M["MachineCommand"] = tex_text(m.get("command", "n/a"))

@@ -82,6 +82,7 @@ def main():
                      or [""])[0],
         "build_type": cmake_cache(args.build_dir, "CMAKE_BUILD_TYPE"),
         "cxx_flags_release": cmake_cache(args.build_dir, "CMAKE_CXX_FLAGS_RELEASE"),
+        "link_time_optimisation": cmake_cache(args.build_dir, "CCD_LTO_IN_USE"),
         "packages": versions,
     }
     with open(args.out + ".partial", "w") as f:
