@@ -65,13 +65,14 @@ def main():
     packages = ["libfcl-dev", "libassimp-dev", "libeigen3-dev", "libbenchmark-dev", "libgtest-dev",
                 "libqhull-dev", "nlohmann-json3-dev", "g++", "cmake"]
     versions = {p: run("dpkg-query", "-W", "-f=${Version}", p) or None for p in packages}
-    dirty = run("git", "status", "--porcelain", "--untracked-files=no", "--", ".",
-                *[f":(exclude){path}" for path in args.outputs])
+    # Tracked files that differ from the commit, the run's own outputs left out.
+    dirty = run("git", "diff", "--name-only", "HEAD", "--", ".", *[f":(exclude){path}" for path in args.outputs])
     info = {
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
         "command": args.command,
         "commit": run("git", "rev-parse", "HEAD"),
         "commit_dirty": bool(dirty),
+        "local_changes": dirty.splitlines(),  # the paths that differed when the run began
         "host": platform.node(),
         "os": run("sh", "-c", ". /etc/os-release && echo $PRETTY_NAME") or platform.platform(),
         "kernel": platform.release(),
