@@ -56,7 +56,7 @@ class TocSearch {
           result_.status = QueryStatus::iteration_limit;
           return false;
         }
-        const Evaluated& e = stack_.back();
+        const Evaluated& e = stack_.back();  // valid until the stack grows: advance only queues
         placed_.erase(placed_.begin() + e.placed_end, placed_.end());  // the nodes of pairs already done
         if (e.bound.distance > e.split_distance) {
           advance(e);
