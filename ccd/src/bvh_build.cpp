@@ -1,5 +1,6 @@
 // Top-down construction of the RSS hierarchy: each node is split along its widest
-// axis at the mean of its triangles' centroids (as PQP), children stored side by side.
+// axis at the mean of its triangles' centroids (as PQP), or by the area heuristic
+// (BvhOptions), children stored side by side.
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -59,7 +60,9 @@ class Builder {
       nodes_[index].set_children(begin, count);
       return 0;
     }
-    const std::int32_t middle = split(fitted.axes.col(0), begin, end);
+    const std::int32_t middle = options_.split == BvhOptions::Split::longest_axis
+                                    ? split_at_mean(fitted.axes.col(0), begin, end)
+                                    : cheapest_split(fitted.axes, begin, end);
     const auto first = static_cast<std::int32_t>(nodes_.size());
     nodes_.resize(nodes_.size() + 2);  // invalidates references into nodes_
     nodes_[index].set_children(first, 0);
@@ -69,21 +72,57 @@ class Builder {
   }
 
  private:
-  // Partition at the mean centroid along `axis`; at the median if that leaves a side empty.
-  std::int32_t split(const Vec3& axis, std::int32_t begin, std::int32_t end) {
+  // Partitions order_[begin, end) at the mean centroid along `axis`, at the median if
+  // that leaves a side empty; returns where the second child's triangles start.
+  std::int32_t split_at_mean(const Vec3& axis, std::int32_t begin, std::int32_t end) {
     double mean = 0.0;
     for (std::int32_t s = begin; s < end; ++s) mean += axis.dot(centroids_[order_[s]]);
     mean /= (end - begin);
     auto* first = order_.data() + begin;
     auto* last = order_.data() + end;
     auto* middle = std::partition(first, last, [&](std::int32_t t) { return axis.dot(centroids_[t]) < mean; });
-    if (middle == first || middle == last) {
-      middle = first + (end - begin) / 2;
-      std::nth_element(first, middle, last, [&](std::int32_t p, std::int32_t q) {
-        return axis.dot(centroids_[p]) < axis.dot(centroids_[q]);
-      });
-    }
+    if (middle == first || middle == last) return split_at_median(axis, begin, end);
     return static_cast<std::int32_t>(middle - order_.data());
+  }
+
+  std::int32_t split_at_median(const Vec3& axis, std::int32_t begin, std::int32_t end) {
+    const std::int32_t middle = begin + (end - begin) / 2;
+    std::nth_element(order_.data() + begin, order_.data() + middle, order_.data() + end,
+                     [&](std::int32_t p, std::int32_t q) { return axis.dot(centroids_[p]) < axis.dot(centroids_[q]); });
+    return middle;
+  }
+
+  // The surface area heuristic of ray-tracing hierarchies, with an RSS's swept rectangle
+  // for its surface: of the splits at the mean and at the median along each of the node's
+  // three axes, the one whose children, fitted, have the least sum of area times
+  // triangles. A pair of nodes is split about as often as the two come close, which
+  // grows with their areas, and costs what lies below them. Leaves order_ so split.
+  std::int32_t cheapest_split(const Mat3& axes, std::int32_t begin, std::int32_t end) {
+    double least = INFINITY;
+    std::int32_t best = begin;
+    for (const bool at_median : {false, true}) {
+      for (int k = 0; k < 3; ++k) {
+        const std::int32_t middle =
+            at_median ? split_at_median(axes.col(k), begin, end) : split_at_mean(axes.col(k), begin, end);
+        const double cost = area_cost(begin, middle) + area_cost(middle, end);
+        if (cost < least) {
+          least = cost;
+          best = middle;
+          best_order_.assign(order_.begin() + begin, order_.begin() + end);
+        }
+      }
+    }
+    std::copy(best_order_.begin(), best_order_.end(), order_.begin() + begin);
+    return best;
+  }
+
+  // The area of order_[begin, end)'s fitted RSS seen along its normal, times its triangles.
+  double area_cost(std::int32_t begin, std::int32_t end) {
+    points_.clear();
+    for (std::int32_t s = begin; s < end; ++s)
+      for (std::int32_t v : mesh_.triangles[order_[s]]) points_.push_back(mesh_.vertices[v]);
+    const Rss r = rss_fit(points_);
+    return (r.length[0] + 2.0 * r.radius) * (r.length[1] + 2.0 * r.radius) * (end - begin);
   }
 
   // Rounds the fit to single precision, then measures the radius against the volume that
@@ -116,6 +155,7 @@ class Builder {
   std::vector<std::int32_t>& order_;
   std::vector<Vec3> centroids_;
   std::vector<Vec3> points_;
+  std::vector<std::int32_t> best_order_;  // cheapest_split's best candidate so far
 };
 
 }  // namespace

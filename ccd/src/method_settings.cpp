@@ -25,4 +25,10 @@ double setting_number(const std::string& method, const std::string& key, const s
   return x;
 }
 
+BvhOptions::Split setting_bvh_split(const std::string& method, const std::string& key, const std::string& value) {
+  if (value == "longest_axis") return BvhOptions::Split::longest_axis;
+  if (value == "area_heuristic") return BvhOptions::Split::area_heuristic;
+  throw std::invalid_argument(method + " setting " + key + "=" + value + ": expected longest_axis or area_heuristic");
+}
+
 }  // namespace ccd

@@ -25,6 +25,7 @@ RssCaTocOptions rssca_toc_options(const MethodSettings& settings) {
     else if (key == "memory_budget") o.memory_budget = setting_number(m, key, value, 0.0, 1e9);
     else if (key == "max_evaluations") o.max_evaluations = static_cast<std::int64_t>(setting_number(m, key, value, 1.0, 1e12));
     else if (key == "leaf_size") o.bvh.max_leaf_triangles = static_cast<int>(setting_number(m, key, value, 1.0, 64.0));
+    else if (key == "hierarchy_split") o.bvh.split = setting_bvh_split(m, key, value);
     else throw std::invalid_argument("unknown rssca-toc setting '" + key + "'");
   }
   return o;

@@ -222,21 +222,31 @@ void expect_front_bounds_its_pairs(const Mesh& ma, const RssBvh& a, const Mesh& 
 
 // ---------------------------------------------------------------- hierarchy
 
+// Both split rules, each leaf size.
+std::vector<ccd::BvhOptions> hierarchy_variants() {
+  std::vector<ccd::BvhOptions> v;
+  for (const auto split : {ccd::BvhOptions::Split::longest_axis, ccd::BvhOptions::Split::area_heuristic})
+    for (int leaf : {1, 2, 4}) v.push_back({leaf, split});
+  return v;
+}
+
+std::string describe(const ccd::BvhOptions& o) {
+  return std::string(o.split == ccd::BvhOptions::Split::longest_axis ? "longest axis" : "area heuristic") +
+         ", leaves of " + std::to_string(o.max_leaf_triangles);
+}
+
 TEST(RssBvh, VolumesHoldTheirTrianglesOnRandomSoups) {
   std::uint32_t seed = 1;
   for (int count : {300, 1000, 3000})
-    for (int leaf : {1, 2, 4}) {
-      SCOPED_TRACE("soup of " + std::to_string(count) + ", leaves of " + std::to_string(leaf));
-      ccd::BvhOptions options;
-      options.max_leaf_triangles = leaf;
+    for (const ccd::BvhOptions& options : hierarchy_variants()) {
+      SCOPED_TRACE("soup of " + std::to_string(count) + ", " + describe(options));
       expect_valid_hierarchy(random_triangle_soup(count, 50.0, 10.0, seed++), options);
     }
 }
 
 TEST(RssBvh, VolumesHoldTheirTrianglesOnClosedMeshes) {
-  for (int leaf : {1, 2, 4}) {
-    ccd::BvhOptions options;
-    options.max_leaf_triangles = leaf;
+  for (const ccd::BvhOptions& options : hierarchy_variants()) {
+    SCOPED_TRACE(describe(options));
     expect_valid_hierarchy(sphere_mesh(30.0, 12, 20), options);
     expect_valid_hierarchy(torus_mesh(30.0, 8.0, 24, 12), options);
     expect_valid_hierarchy(box_mesh(Vec3(10, 20, 30), 5), options);
@@ -244,26 +254,69 @@ TEST(RssBvh, VolumesHoldTheirTrianglesOnClosedMeshes) {
 }
 
 TEST(RssBvh, VolumesHoldTheirTrianglesOnNonManifoldSoups) {
-  for (int leaf : {1, 2, 4}) {
-    ccd::BvhOptions options;
-    options.max_leaf_triangles = leaf;
+  for (const ccd::BvhOptions& options : hierarchy_variants()) {
+    SCOPED_TRACE(describe(options));
     expect_valid_hierarchy(awkward_soup(7), options);
   }
   // Far from the origin, where single-precision rounding of the nodes is largest.
   Mesh far = random_triangle_soup(500, 5.0, 2.0, 8);
   for (Vec3& v : far.vertices) v += Vec3(1000.0, -2000.0, 500.0);
-  expect_valid_hierarchy(far, {});
+  for (const auto split : {ccd::BvhOptions::Split::longest_axis, ccd::BvhOptions::Split::area_heuristic})
+    expect_valid_hierarchy(far, {2, split});
 }
 
 TEST(RssBvh, TinyMeshes) {
-  Mesh one;
-  one.vertices = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
-  one.triangles = {{0, 1, 2}};
-  expect_valid_hierarchy(one, {});
-  Mesh point;
-  point.vertices = {Vec3(3, 3, 3)};
-  point.triangles = {{0, 0, 0}};
-  expect_valid_hierarchy(point, {});
+  for (const auto split : {ccd::BvhOptions::Split::longest_axis, ccd::BvhOptions::Split::area_heuristic}) {
+    Mesh one;
+    one.vertices = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+    one.triangles = {{0, 1, 2}};
+    expect_valid_hierarchy(one, {2, split});
+    Mesh point;
+    point.vertices = {Vec3(3, 3, 3)};
+    point.triangles = {{0, 0, 0}};
+    expect_valid_hierarchy(point, {2, split});
+    // Triangles all on one spot: every candidate split falls back to the median.
+    Mesh stack;
+    stack.vertices = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+    stack.triangles.assign(9, {0, 1, 2});
+    expect_valid_hierarchy(stack, {2, split});
+  }
+}
+
+// The vertices of the triangles below node `i`, three a triangle.
+void collect_points_below(const RssBvh& bvh, std::int32_t i, std::vector<Vec3>& points) {
+  const ccd::RssNode& node = bvh.node(i);
+  if (!node.is_leaf()) {
+    collect_points_below(bvh, node.first(), points);
+    collect_points_below(bvh, node.first() + 1, points);
+    return;
+  }
+  for (std::int32_t s = node.first(); s < node.first() + node.count(); ++s)
+    for (std::int32_t v : bvh.slot_triangle(s)) points.push_back(bvh.vertex(v));
+}
+
+TEST(RssBvh, AreaHeuristicSplitsNoWorseThanTheLongestAxisOnTheArea) {
+  // PQP's split is among the heuristic's candidates, so at the root the heuristic's
+  // children have at most the area-times-triangles sum of PQP's. Random soups: their
+  // spreads have distinct principal axes, so refitting the children in another point
+  // order gives the same volumes up to rounding.
+  for (std::uint32_t seed : {5u, 6u, 7u}) {
+    const Mesh mesh = random_triangle_soup(1000, 50.0, 10.0, seed);
+    auto root_children_cost = [&](ccd::BvhOptions::Split split) {
+      const RssBvh bvh(mesh, {2, split});
+      double cost = 0.0;
+      for (std::int32_t c = bvh.node(0).first(); c < bvh.node(0).first() + 2; ++c) {
+        std::vector<Vec3> points;
+        collect_points_below(bvh, c, points);
+        const ccd::Rss r = ccd::rss_fit(points);
+        cost += (r.length[0] + 2.0 * r.radius) * (r.length[1] + 2.0 * r.radius) * static_cast<double>(points.size() / 3);
+      }
+      return cost;
+    };
+    const double heuristic = root_children_cost(ccd::BvhOptions::Split::area_heuristic);
+    const double longest_axis = root_children_cost(ccd::BvhOptions::Split::longest_axis);
+    EXPECT_LE(heuristic, longest_axis * (1.0 + 1e-9)) << "seed " << seed;
+  }
 }
 
 TEST(RssBvh, RejectsBadInput) {

@@ -417,6 +417,9 @@ std::vector<MethodUnderTest> technique_variants() {
   o.bvh.max_leaf_triangles = 1;
   v.push_back(rssca_with("rssca_leaf_size_1", o));
   o = {};
+  o.bvh.split = ccd::BvhOptions::Split::area_heuristic;
+  v.push_back(rssca_with("rssca_area_heuristic_hierarchy", o));
+  o = {};
   o.front_budget = 0.0;  // every front but the smallest outgrows its share: nothing tracked
   v.push_back(rssca_with("rssca_no_front_budget", o));
 
@@ -460,7 +463,11 @@ std::vector<MethodUnderTest> technique_variants() {
   t.bvh.max_leaf_triangles = 1;
   v.push_back(rssca_toc_with("toc_leaf_size_1", t));
   t = {};
+  t.bvh.split = ccd::BvhOptions::Split::longest_axis;
+  v.push_back(rssca_toc_with("toc_longest_axis_hierarchy", t));
+  t = {};
   t.sphere_stage = t.directional = t.center_bound = t.exact_rss = t.plane_bound = t.step_aging = false;
+  t.bvh.split = ccd::BvhOptions::Split::longest_axis;
   v.push_back(rssca_toc_with("toc_everything_off", t));
   return v;
 }
@@ -754,6 +761,7 @@ TEST(RssCaInterface, OptionsFromSettings) {
                                              {"exact_bound", "radius"},
                                              {"contact_margin", "0.5"},
                                              {"leaf_size", "4"},
+                                             {"hierarchy_split", "area_heuristic"},
                                              {"upper_start", "0.25"}});
   EXPECT_FALSE(o.sphere_stage);
   EXPECT_FALSE(o.upper_stage);
@@ -762,6 +770,8 @@ TEST(RssCaInterface, OptionsFromSettings) {
   EXPECT_EQ(o.exact_bound, ccd::ExactStepBound::model_radius);
   EXPECT_EQ(o.contact_margin, 0.5);
   EXPECT_EQ(o.bvh.max_leaf_triangles, 4);
+  EXPECT_EQ(o.bvh.split, ccd::BvhOptions::Split::area_heuristic);
+  EXPECT_EQ(RssCaOptions{}.bvh.split, ccd::BvhOptions::Split::longest_axis);  // PQP's, as the thesis
   EXPECT_EQ(o.upper_start, 0.25);
   EXPECT_EQ(ccd::rssca_options({{"exact_bound", "directional"}}).exact_bound, ccd::ExactStepBound::directional);
   EXPECT_THROW(ccd::rssca_options({{"no_such_key", "1"}}), std::invalid_argument);
@@ -803,6 +813,7 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
                                                     {"split_ratio", "0.5"},
                                                     {"contact_margin", "0.99"},
                                                     {"leaf_size", "4"},
+                                                    {"hierarchy_split", "longest_axis"},
                                                     {"max_evaluations", "1000"}});
   EXPECT_FALSE(o.sphere_stage);
   EXPECT_FALSE(o.directional);
@@ -814,7 +825,10 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
   EXPECT_EQ(o.split_ratio, 0.5);
   EXPECT_EQ(o.contact_margin, 0.99);
   EXPECT_EQ(o.bvh.max_leaf_triangles, 4);
+  EXPECT_EQ(o.bvh.split, ccd::BvhOptions::Split::longest_axis);
   EXPECT_EQ(o.max_evaluations, 1000);
+  EXPECT_EQ(RssCaTocOptions{}.bvh.split, ccd::BvhOptions::Split::area_heuristic);
+  EXPECT_THROW(ccd::rssca_toc_options({{"hierarchy_split", "widest"}}), std::invalid_argument);
   EXPECT_THROW(ccd::rssca_toc_options({{"no_such_key", "1"}}), std::invalid_argument);
   EXPECT_THROW(ccd::rssca_toc_options({{"split_ratio", "-1"}}), std::invalid_argument);
   EXPECT_THROW(ccd::rssca_toc_options({{"contact_margin", "1"}}), std::invalid_argument);

@@ -13,6 +13,12 @@ namespace ccd {
 
 struct BvhOptions {
   int max_leaf_triangles = 2;  // a node with at most this many triangles is a leaf (1 to RssNode::kMaxCount)
+  // How a node's triangles are shared between its two children.
+  enum class Split {
+    longest_axis,    // at the mean of their centroids along its longest axis (PQP's rule)
+    area_heuristic,  // the cheapest of six candidates (bvh_build.cpp)
+  };
+  Split split = Split::longest_axis;
 };
 
 // One node, stored in single precision (44 bytes) to keep the hierarchy compact. The

@@ -36,12 +36,12 @@ struct RssCaOptions {
   // Bytes a triangle the method may hold, hierarchy and kept fronts together: a front that
   // would need more is not kept (the next query starts afresh instead of tracking it).
   double front_budget = 120.0;
-  BvhOptions bvh;
+  BvhOptions bvh;  // PQP's hierarchy, as the thesis
 };
 
 // Reads "key=value" settings (stage1, stage2, upper_start, upper_stop, tracking,
 // tracking_change, aging, exact_bound (radius, effective, directional), contact_margin,
-// max_iterations, front_budget, leaf_size); throws
+// max_iterations, front_budget, leaf_size, hierarchy_split); throws
 // std::invalid_argument naming an unknown key or a bad value.
 RssCaOptions rssca_options(const MethodSettings& settings);
 

@@ -36,7 +36,7 @@ struct RssCaTocOptions {
   // A pair closer than split_ratio * (the sum of its two bounding-sphere radii) is split,
   // a farther one advanced: far from each other, two children are no closer than their
   // parents, so splitting would only double the work.
-  double split_ratio = 0.03;
+  double split_ratio = 0.01;
   // Steps keep every pair contact_margin * threshold apart, so the models never touch
   // before the reported time and a motion whose distance reaches that clearance is never
   // stepped over (ccd/README.md).
@@ -47,11 +47,13 @@ struct RssCaTocOptions {
   // they fill it the search starts again from the root pair at the earliest waiting time
   // (ccd/README.md, "Memory"): a cap against runaway heaps, not a setting to run at.
   double memory_budget = 120.0;
-  BvhOptions bvh;
+  // The hierarchy: split by the area heuristic (bvh.h), which leaves fewer pairs to
+  // evaluate than PQP's rule (longest_axis, RSS-CA's) on every public model.
+  BvhOptions bvh{2, BvhOptions::Split::area_heuristic};
 };
 
 // Reads "key=value" settings (stage1, directional, center_bound, exact_rss, plane_bound, step_aging, split_ratio,
-// contact_margin, max_evaluations, memory_budget, leaf_size); throws std::invalid_argument naming an
+// contact_margin, max_evaluations, memory_budget, leaf_size, hierarchy_split); throws std::invalid_argument naming an
 // unknown key or a bad value.
 RssCaTocOptions rssca_toc_options(const MethodSettings& settings);
 
