@@ -1,5 +1,7 @@
 #include "ccd/motion.h"
 
+#include <cmath>
+
 namespace ccd {
 
 Pose Pose::inverse() const {
@@ -20,6 +22,26 @@ Pose LinearMotion::at(double t) const {
   Pose p;
   p.rotation = Eigen::AngleAxisd(t * spin_angle, spin_axis).toRotationMatrix() * start.rotation;
   p.translation = (1.0 - t) * start.translation + t * end_translation;
+  return p;
+}
+
+MotionSampler::MotionSampler(const LinearMotion& motion)
+    : start_(motion.start.rotation), from_(motion.start.translation), to_(motion.end_translation),
+      angle_(motion.spin_angle) {
+  const Vec3& a = motion.spin_axis;
+  Mat3 k;
+  k << 0.0, -a.z(), a.y(),
+       a.z(), 0.0, -a.x(),
+       -a.y(), a.x(), 0.0;
+  turn_ = k * start_;
+  bend_ = k * turn_;
+}
+
+Pose MotionSampler::at(double t) const {
+  const double angle = t * angle_;
+  Pose p;
+  p.rotation = start_ + std::sin(angle) * turn_ + (1.0 - std::cos(angle)) * bend_;
+  p.translation = (1.0 - t) * from_ + t * to_;
   return p;
 }
 

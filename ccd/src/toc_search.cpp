@@ -29,7 +29,7 @@ class TocSearch {
   TocSearch(const RssBvh& moving, const RssBvh& fixed, const RssCaTocOptions& options, const LinearMotion& motion,
             double threshold, std::vector<TimedPair>& queue, std::size_t max_waiting, std::vector<Evaluated>& stack,
             std::vector<PlacedNode>& placed, CcdResult& result)
-      : a_(moving), b_(fixed), options_(options), motion_(motion),
+      : a_(moving), b_(fixed), options_(options), poses_(motion),
         velocity_{motion.linear_velocity(), motion.angular_velocity()}, threshold_(threshold),
         clearance_(options.contact_margin * threshold), queue_(queue), max_waiting_(max_waiting), stack_(stack),
         placed_(placed), result_(result) {}
@@ -45,7 +45,7 @@ class TocSearch {
       const TimedPair next = pop_earliest();
       ++stats.iterations[2];
       now_ = next.time;
-      pose_ = motion_.at(now_);
+      pose_ = poses_.at(now_);
       // Every pair below `next` is looked at now, at next.time: the earliest of all. Depth
       // first, the nearer child first, so a contact below is reached early.
       stack_.clear();
@@ -285,7 +285,7 @@ class TocSearch {
   const RssBvh& a_;
   const RssBvh& b_;
   const RssCaTocOptions& options_;
-  const LinearMotion& motion_;
+  const MotionSampler poses_;
   const RelativeVelocity velocity_;
   const double threshold_;
   const double clearance_;

@@ -57,6 +57,21 @@ TEST(Motion, InterpolatesTheScenarioMotion) {
   }
 }
 
+TEST(Motion, SamplerGivesTheMotionsPoses) {
+  std::mt19937 rng(4);
+  for (int i = 0; i < 50; ++i) {
+    const LinearMotion m = random_motion(rng);
+    const ccd::MotionSampler sampler(m);
+    for (int k = 0; k <= 10; ++k) {
+      const double t = k == 10 ? uniform(rng, 0, 1) : k / 9.0;
+      const Pose p = sampler.at(t), expected = m.at(t);
+      EXPECT_LE((p.rotation - expected.rotation).cwiseAbs().maxCoeff(), 1e-12) << "t " << t;
+      EXPECT_LE((p.rotation.transpose() * p.rotation - Mat3::Identity()).cwiseAbs().maxCoeff(), 1e-12);
+      EXPECT_LE((p.translation - expected.translation).norm(), 1e-10);
+    }
+  }
+}
+
 TEST(Motion, RelativeMotionIsTheMotionSeenFromTheFrame) {
   std::mt19937 rng(3);
   for (int i = 0; i < 50; ++i) {

@@ -32,4 +32,18 @@ struct LinearMotion {
   LinearMotion relative_to(const Pose& frame) const;
 };
 
+// LinearMotion::at for many times of one motion, by Rodrigues' formula with the spin
+// axis' cross-product matrix K applied to the start rotation once:
+// R(t) = R0 + sin(t s) K R0 + (1 - cos(t s)) K^2 R0 (the same rotation, other rounding).
+class MotionSampler {
+ public:
+  explicit MotionSampler(const LinearMotion& motion);
+  Pose at(double t) const;
+
+ private:
+  Mat3 start_, turn_, bend_;  // R0, K R0, K^2 R0
+  Vec3 from_, to_;
+  double angle_;
+};
+
 }  // namespace ccd
