@@ -146,25 +146,25 @@ class TocSearch {
   }
 
   // The heap's two operations, written out so a pair is copied once into its slot (through
-  // std::push_heap's temporary a query took 2-3% longer); the order is std::pop_heap's.
-  // Takes the earliest pair off the heap.
+  // std::push_heap's temporary a query took 2-3% longer). Four children a slot, 4i + 1 to
+  // 4i + 4: half a binary heap's levels for the hole to sink through, and the four side
+  // by side in memory. Takes the earliest pair off the heap.
   TimedPair pop_earliest() {
     const TimedPair top = queue_.front();
     const TimedPair last = queue_.back();
     queue_.pop_back();
     const std::size_t size = queue_.size();
     if (size == 0) return top;
-    // The hole left at the root sinks along the earlier children to a leaf, where `last`
+    // The hole left at the root sinks along the earliest children to a leaf, where `last`
     // goes in and rises to its place.
     std::size_t hole = 0;
-    for (std::size_t child = 2; child < size; child = 2 * hole + 2) {
-      if (queue_[child].time > queue_[child - 1].time) --child;
-      queue_[hole] = queue_[child];
-      hole = child;
-    }
-    if (2 * hole + 1 == size - 1) {
-      queue_[hole] = queue_[size - 1];
-      hole = size - 1;
+    for (std::size_t first = 1; first < size; first = kChildren * hole + 1) {
+      std::size_t earliest = first;
+      const std::size_t end = std::min(first + kChildren, size);
+      for (std::size_t c = first + 1; c < end; ++c)
+        if (queue_[c].time < queue_[earliest].time) earliest = c;
+      queue_[hole] = queue_[earliest];
+      hole = earliest;
     }
     sift_up(hole, last);
     return top;
@@ -173,13 +173,15 @@ class TocSearch {
   // Puts `p` at `hole` of the heap or above it, moving the later pairs on its way down.
   void sift_up(std::size_t hole, const TimedPair& p) {
     while (hole > 0) {
-      const std::size_t parent = (hole - 1) / 2;
+      const std::size_t parent = (hole - 1) / kChildren;
       if (!(queue_[parent].time > p.time)) break;
       queue_[hole] = queue_[parent];
       hole = parent;
     }
     queue_[hole] = p;
   }
+
+  static constexpr std::size_t kChildren = 4;
 
   // Places node `i` of the moving (fixed) model at the time looked at; returns its index
   // in placed_.
