@@ -52,7 +52,7 @@ class Builder {
     points_.clear();
     for (std::int32_t s = begin; s < end; ++s)
       for (std::int32_t v : mesh_.triangles[order_[s]]) points_.push_back(mesh_.vertices[v]);
-    const Rss fitted = rss_fit(points_);
+    const Rss fitted = rss_fit(points_, fit_scratch_);
     store(nodes_[index], fitted, points_);
 
     const std::int32_t count = end - begin;
@@ -121,7 +121,7 @@ class Builder {
     points_.clear();
     for (std::int32_t s = begin; s < end; ++s)
       for (std::int32_t v : mesh_.triangles[order_[s]]) points_.push_back(mesh_.vertices[v]);
-    const Rss r = rss_fit(points_);
+    const Rss r = rss_fit(points_, fit_scratch_);
     return (r.length[0] + 2.0 * r.radius) * (r.length[1] + 2.0 * r.radius) * (end - begin);
   }
 
@@ -156,6 +156,7 @@ class Builder {
   std::vector<Vec3> centroids_;
   std::vector<Vec3> points_;
   std::vector<std::int32_t> best_order_;  // cheapest_split's best candidate so far
+  std::vector<Vec3> fit_scratch_;
 };
 
 }  // namespace

@@ -18,14 +18,27 @@ Rss Rss::transformed(const Mat3& rotation, const Vec3& translation) const {
   return r;
 }
 
-double rectangle_point_distance(const Rss& rss, const Vec3& x) {
+namespace {
+
+double rectangle_point_squared_distance(const Rss& rss, const Vec3& x) {
   const Vec3 local = rss.axes.transpose() * (x - rss.corner);
   const double dx = std::max({0.0, -local.x(), local.x() - rss.length[0]});
   const double dy = std::max({0.0, -local.y(), local.y() - rss.length[1]});
-  return std::sqrt(dx * dx + dy * dy + local.z() * local.z());
+  return dx * dx + dy * dy + local.z() * local.z();
+}
+
+}  // namespace
+
+double rectangle_point_distance(const Rss& rss, const Vec3& x) {
+  return std::sqrt(rectangle_point_squared_distance(rss, x));
 }
 
 Rss rss_fit(const std::vector<Vec3>& points) {
+  std::vector<Vec3> scratch;
+  return rss_fit(points, scratch);
+}
+
+Rss rss_fit(const std::vector<Vec3>& points, std::vector<Vec3>& local) {
   Rss rss;
   if (points.empty()) return rss;
   Vec3 mean = Vec3::Zero();
@@ -41,7 +54,7 @@ Rss rss_fit(const std::vector<Vec3>& points) {
   axes.col(2) = axes.col(0).cross(axes.col(1)).normalized();
   axes.col(1) = axes.col(2).cross(axes.col(0));
 
-  std::vector<Vec3> local(points.size());
+  local.resize(points.size());  // the points in the fit's frame
   double z_lo = INFINITY, z_hi = -INFINITY;
   for (std::size_t i = 0; i < points.size(); ++i) {
     local[i] = axes.transpose() * (points[i] - mean);
@@ -54,13 +67,12 @@ Rss rss_fit(const std::vector<Vec3>& points) {
   // A point at height dz off the rectangle's plane may lie up to sqrt(r^2 - dz^2) beyond
   // an edge: shrink each side as far as every point allows.
   double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
-  std::vector<double> slack(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     const double dz = local[i].z() - z_mid;
-    slack[i] = std::sqrt(std::max(0.0, radius * radius - dz * dz));
+    const double slack = std::sqrt(std::max(0.0, radius * radius - dz * dz));
     for (int k = 0; k < 2; ++k) {
-      lo[k] = std::min(lo[k], local[i][k] + slack[i]);
-      hi[k] = std::max(hi[k], local[i][k] - slack[i]);
+      lo[k] = std::min(lo[k], local[i][k] + slack);
+      hi[k] = std::max(hi[k], local[i][k] - slack);
     }
   }
   for (int k = 0; k < 2; ++k)
@@ -83,9 +95,11 @@ Rss rss_fit(const std::vector<Vec3>& points) {
   rss.length[1] = hi[1] - lo[1];
   // The construction above bounds every point by `radius` up to rounding; measuring it
   // makes containment exact for the returned volume.
+  // (The root of the largest square: sqrt is correctly rounded and monotone, so that is the
+  // largest of the distances exactly.)
   double measured = 0.0;
-  for (const Vec3& p : points) measured = std::max(measured, rectangle_point_distance(rss, p));
-  rss.radius = measured;
+  for (const Vec3& p : points) measured = std::max(measured, rectangle_point_squared_distance(rss, p));
+  rss.radius = std::sqrt(measured);
   return rss;
 }
 

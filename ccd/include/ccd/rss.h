@@ -24,6 +24,8 @@ struct Rss {
 // rectangle is shrunk as far as every point stays within the radius. Every point is
 // inside the returned RSS.
 Rss rss_fit(const std::vector<Vec3>& points);
+// The same, with the caller's scratch (a hierarchy's build fits many sets).
+Rss rss_fit(const std::vector<Vec3>& points, std::vector<Vec3>& scratch);
 
 // Distance from a point to the rectangle (the core, radius ignored).
 double rectangle_point_distance(const Rss& rss, const Vec3& x);
