@@ -49,10 +49,7 @@ class Builder {
 
   // Fills node `index` for order_[begin, end) and its subtree; returns the subtree depth.
   int build(std::int32_t index, std::int32_t begin, std::int32_t end) {
-    points_.clear();
-    for (std::int32_t s = begin; s < end; ++s)
-      for (std::int32_t v : mesh_.triangles[order_[s]]) points_.push_back(mesh_.vertices[v]);
-    const Rss fitted = rss_fit(points_, fit_scratch_);
+    const Rss fitted = fit(begin, end);
     store(nodes_[index], fitted, points_);
 
     const std::int32_t count = end - begin;
@@ -118,11 +115,16 @@ class Builder {
 
   // The area of order_[begin, end)'s fitted RSS seen along its normal, times its triangles.
   double area_cost(std::int32_t begin, std::int32_t end) {
+    const Rss r = fit(begin, end);
+    return (r.length[0] + 2.0 * r.radius) * (r.length[1] + 2.0 * r.radius) * (end - begin);
+  }
+
+  // The RSS fit of order_[begin, end)'s triangles, whose vertices it leaves in points_.
+  Rss fit(std::int32_t begin, std::int32_t end) {
     points_.clear();
     for (std::int32_t s = begin; s < end; ++s)
       for (std::int32_t v : mesh_.triangles[order_[s]]) points_.push_back(mesh_.vertices[v]);
-    const Rss r = rss_fit(points_, fit_scratch_);
-    return (r.length[0] + 2.0 * r.radius) * (r.length[1] + 2.0 * r.radius) * (end - begin);
+    return rss_fit(points_, fit_scratch_);
   }
 
   // Rounds the fit to single precision, then measures the radius against the volume that
@@ -156,7 +158,7 @@ class Builder {
   std::vector<Vec3> centroids_;
   std::vector<Vec3> points_;
   std::vector<std::int32_t> best_order_;  // cheapest_split's best candidate so far
-  std::vector<Vec3> fit_scratch_;
+  std::vector<Vec3> fit_scratch_;  // rss_fit's
 };
 
 }  // namespace

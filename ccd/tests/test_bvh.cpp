@@ -222,10 +222,13 @@ void expect_front_bounds_its_pairs(const Mesh& ma, const RssBvh& a, const Mesh& 
 
 // ---------------------------------------------------------------- hierarchy
 
+constexpr ccd::BvhOptions::Split kSplitRules[] = {ccd::BvhOptions::Split::longest_axis,
+                                                  ccd::BvhOptions::Split::area_heuristic};
+
 // Both split rules, each leaf size.
 std::vector<ccd::BvhOptions> hierarchy_variants() {
   std::vector<ccd::BvhOptions> v;
-  for (const auto split : {ccd::BvhOptions::Split::longest_axis, ccd::BvhOptions::Split::area_heuristic})
+  for (const auto split : kSplitRules)
     for (int leaf : {1, 2, 4}) v.push_back({leaf, split});
   return v;
 }
@@ -261,12 +264,12 @@ TEST(RssBvh, VolumesHoldTheirTrianglesOnNonManifoldSoups) {
   // Far from the origin, where single-precision rounding of the nodes is largest.
   Mesh far = random_triangle_soup(500, 5.0, 2.0, 8);
   for (Vec3& v : far.vertices) v += Vec3(1000.0, -2000.0, 500.0);
-  for (const auto split : {ccd::BvhOptions::Split::longest_axis, ccd::BvhOptions::Split::area_heuristic})
+  for (const auto split : kSplitRules)
     expect_valid_hierarchy(far, {2, split});
 }
 
 TEST(RssBvh, TinyMeshes) {
-  for (const auto split : {ccd::BvhOptions::Split::longest_axis, ccd::BvhOptions::Split::area_heuristic}) {
+  for (const auto split : kSplitRules) {
     Mesh one;
     one.vertices = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
     one.triangles = {{0, 1, 2}};
