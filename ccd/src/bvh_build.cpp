@@ -48,8 +48,11 @@ class Builder {
   }
 
   // Fills node `index` for order_[begin, end) and its subtree; returns the subtree depth.
-  int build(std::int32_t index, std::int32_t begin, std::int32_t end) {
-    const Rss fitted = fit(begin, end);
+  // `fitted_already`: the range's fit when the split that made it has one (the same
+  // points in the same order, so the same fit).
+  int build(std::int32_t index, std::int32_t begin, std::int32_t end, const Rss* fitted_already = nullptr) {
+    gather(begin, end);
+    const Rss fitted = fitted_already != nullptr ? *fitted_already : rss_fit(points_, fit_scratch_);
     store(nodes_[index], fitted, points_);
 
     const std::int32_t count = end - begin;
@@ -57,14 +60,15 @@ class Builder {
       nodes_[index].set_children(begin, count);
       return 0;
     }
-    const std::int32_t middle = options_.split == BvhOptions::Split::longest_axis
-                                    ? split_at_mean(fitted.axes.col(0), begin, end)
-                                    : cheapest_split(fitted.axes, begin, end);
+    Rss children[2];
+    const bool by_area = options_.split == BvhOptions::Split::area_heuristic;
+    const std::int32_t middle =
+        by_area ? cheapest_split(fitted.axes, begin, end, children) : split_at_mean(fitted.axes.col(0), begin, end);
     const auto first = static_cast<std::int32_t>(nodes_.size());
     nodes_.resize(nodes_.size() + 2);  // invalidates references into nodes_
     nodes_[index].set_children(first, 0);
-    const int left = build(first, begin, middle);
-    const int right = build(first + 1, middle, end);
+    const int left = build(first, begin, middle, by_area ? &children[0] : nullptr);
+    const int right = build(first + 1, middle, end, by_area ? &children[1] : nullptr);
     return 1 + std::max(left, right);
   }
 
@@ -93,18 +97,22 @@ class Builder {
   // for its surface: of the splits at the mean and at the median along each of the node's
   // three axes, the one whose children, fitted, have the least sum of area times
   // triangles. A pair of nodes is split about as often as the two come close, which
-  // grows with their areas, and costs what lies below them. Leaves order_ so split.
-  std::int32_t cheapest_split(const Mat3& axes, std::int32_t begin, std::int32_t end) {
+  // grows with their areas, and costs what lies below them. Leaves order_ so split, and
+  // the two children's fits in `children`.
+  std::int32_t cheapest_split(const Mat3& axes, std::int32_t begin, std::int32_t end, Rss children[2]) {
     double least = INFINITY;
     std::int32_t best = begin;
     for (const bool at_median : {false, true}) {
       for (int k = 0; k < 3; ++k) {
         const std::int32_t middle =
             at_median ? split_at_median(axes.col(k), begin, end) : split_at_mean(axes.col(k), begin, end);
-        const double cost = area_cost(begin, middle) + area_cost(middle, end);
+        const Rss first = fit(begin, middle), second = fit(middle, end);
+        const double cost = area_cost(first, middle - begin) + area_cost(second, end - middle);
         if (cost < least) {
           least = cost;
           best = middle;
+          children[0] = first;
+          children[1] = second;
           best_order_.assign(order_.begin() + begin, order_.begin() + end);
         }
       }
@@ -113,17 +121,21 @@ class Builder {
     return best;
   }
 
-  // The area of order_[begin, end)'s fitted RSS seen along its normal, times its triangles.
-  double area_cost(std::int32_t begin, std::int32_t end) {
-    const Rss r = fit(begin, end);
-    return (r.length[0] + 2.0 * r.radius) * (r.length[1] + 2.0 * r.radius) * (end - begin);
+  // The area of a fitted RSS seen along its normal, times its triangles.
+  static double area_cost(const Rss& r, std::int32_t triangles) {
+    return (r.length[0] + 2.0 * r.radius) * (r.length[1] + 2.0 * r.radius) * triangles;
+  }
+
+  // Puts the vertices of order_[begin, end)'s triangles in points_.
+  void gather(std::int32_t begin, std::int32_t end) {
+    points_.clear();
+    for (std::int32_t s = begin; s < end; ++s)
+      for (std::int32_t v : mesh_.triangles[order_[s]]) points_.push_back(mesh_.vertices[v]);
   }
 
   // The RSS fit of order_[begin, end)'s triangles, whose vertices it leaves in points_.
   Rss fit(std::int32_t begin, std::int32_t end) {
-    points_.clear();
-    for (std::int32_t s = begin; s < end; ++s)
-      for (std::int32_t v : mesh_.triangles[order_[s]]) points_.push_back(mesh_.vertices[v]);
+    gather(begin, end);
     return rss_fit(points_, fit_scratch_);
   }
 

@@ -44,8 +44,16 @@ Rss rss_fit(const std::vector<Vec3>& points, std::vector<Vec3>& local) {
   Vec3 mean = Vec3::Zero();
   for (const Vec3& p : points) mean += p;
   mean /= static_cast<double>(points.size());
-  Mat3 covariance = Mat3::Zero();
-  for (const Vec3& p : points) covariance += (p - mean) * (p - mean).transpose();
+  // The six sums of the symmetric covariance in registers (adding an outer-product
+  // matrix a point went through memory, the fit's dearest loop).
+  double xx = 0.0, xy = 0.0, xz = 0.0, yy = 0.0, yz = 0.0, zz = 0.0;
+  for (const Vec3& p : points) {
+    const Vec3 d = p - mean;
+    xx += d.x() * d.x(), xy += d.x() * d.y(), xz += d.x() * d.z();
+    yy += d.y() * d.y(), yz += d.y() * d.z(), zz += d.z() * d.z();
+  }
+  Mat3 covariance;
+  covariance << xx, xy, xz, xy, yy, yz, xz, yz, zz;
   const Eigen::SelfAdjointEigenSolver<Mat3> eigen(covariance);
   // Eigenvalues ascend: the widest spread is e0, the least the normal.
   Mat3 axes;
