@@ -73,17 +73,14 @@ class Traversal {
 
   // A lower bound on the distance of a pair's geometry, with the direction it holds in
   // (node_pair_bound.h); the exact RSS distance only when `exact` asks for it.
-  ClosestPoints bv_distance(std::int32_t ia, std::int32_t ib, double cutoff, bool exact) {
+  SlabBound bv_distance(std::int32_t ia, std::int32_t ib, double cutoff, bool exact) {
     ++result_.bv_tests;
     return node_pair_bound(a_.node(ia), b_.node(ib), pose_, cutoff, exact);
   }
 
   // da = FrontNode::kTrianglePair for a triangle pair.
-  void push(std::int32_t a, std::int32_t b, int da, int db, const ClosestPoints& c, float radius_a) {
-    Vec3 normal = c.point_b - c.point_a;
-    const double length = normal.norm();
-    normal = length > 0.0 ? Vec3(normal / length) : Vec3::Zero();
-    keep({a, b, static_cast<std::int16_t>(da), static_cast<std::int16_t>(db), radius_a, c.distance, normal, now_});
+  void push(std::int32_t a, std::int32_t b, int da, int db, const SlabBound& c, float radius_a) {
+    keep({a, b, static_cast<std::int16_t>(da), static_cast<std::int16_t>(db), radius_a, c.distance, c.normal, now_});
   }
 
   bool splittable(const RssNode& n, int depth) const { return !n.is_leaf() && depth < stop_depth_; }
@@ -96,7 +93,7 @@ class Traversal {
 
   static double node_size(const RssNode& n) { return n.length[0] + n.length[1] + 2.0f * n.radius; }
 
-  void visit(std::int32_t ia, std::int32_t ib, int da, int db, const ClosestPoints& c) {
+  void visit(std::int32_t ia, std::int32_t ib, int da, int db, const SlabBound& c) {
     const RssNode& na = a_.node(ia);
     const RssNode& nb = b_.node(ib);
     if (c.distance >= result_.distance) {  // nothing below can beat the minimum so far
@@ -129,13 +126,13 @@ class Traversal {
         depth[k][0] = da, depth[k][1] = db + 1;
       }
     }
-    const ClosestPoints d0 = bv_distance(pair[0][0], pair[0][1], result_.distance,
+    const SlabBound d0 = bv_distance(pair[0][0], pair[0][1], result_.distance,
                                          terminal(pair[0][0], pair[0][1], depth[0][0], depth[0][1]));
-    const ClosestPoints d1 = bv_distance(pair[1][0], pair[1][1], result_.distance,
+    const SlabBound d1 = bv_distance(pair[1][0], pair[1][1], result_.distance,
                                          terminal(pair[1][0], pair[1][1], depth[1][0], depth[1][1]));
     const int near = d1.distance < d0.distance ? 1 : 0;
-    const ClosestPoints& cn = near ? d1 : d0;
-    const ClosestPoints& cf = near ? d0 : d1;
+    const SlabBound& cn = near ? d1 : d0;
+    const SlabBound& cf = near ? d0 : d1;
     visit(pair[near][0], pair[near][1], depth[near][0], depth[near][1], cn);
     visit(pair[1 - near][0], pair[1 - near][1], depth[1 - near][0], depth[1 - near][1], cf);
   }
@@ -155,7 +152,7 @@ class Traversal {
     const double reach = result_.distance + ra + rb;
     if (between.squaredNorm() > reach * reach) {
       const double length = between.norm();
-      push(sa, sb, FrontNode::kTrianglePair, 0, slab_bound(center_a, between / length, length - ra - rb, ra), radius_a);
+      push(sa, sb, FrontNode::kTrianglePair, 0, {length - ra - rb, between / length}, radius_a);
       return;
     }
     ++result_.tri_tests;
@@ -167,7 +164,7 @@ class Traversal {
       result_.point_a = c.point_a;
       result_.point_b = c.point_b;
     }
-    push(sa, sb, FrontNode::kTrianglePair, 0, c, radius_a);
+    push(sa, sb, FrontNode::kTrianglePair, 0, slab_of(c), radius_a);
   }
 
   const RssBvh& a_;

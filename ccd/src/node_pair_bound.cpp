@@ -15,14 +15,14 @@ void PlacedNode::place_axes() {
   has_axes_ = true;
 }
 
-ClosestPoints node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, double cutoff, bool exact) {
+SlabBound node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, double cutoff, bool exact) {
   const Vec3& ca = a.center();
   const double ra = a.sphere_radius(), rb = b.sphere_radius();
   const Vec3 between = b.center() - ca;
   const double sphere_reach = cutoff + ra + rb;
   if (between.squaredNorm() > sphere_reach * sphere_reach) {
     const double length = between.norm();
-    return slab_bound(ca, between / length, length - ra - rb, ra);
+    return {length - ra - rb, between / length};
   }
   const RssNode& na = a.node();
   const RssNode& nb = b.node();
@@ -39,13 +39,11 @@ ClosestPoints node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, 
   const double half_b[3] = {0.5 * nb.length[0], 0.5 * nb.length[1], 0.0};
   double best_gap = -INFINITY;
   Vec3 best_axis = Vec3::Zero();
-  double best_reach = 0.0;
   auto consider = [&](double along, double reach_a, double reach_b, const Vec3& n) {
     const double gap = std::abs(along) - reach_a - reach_b;
     if (gap > best_gap) {
       best_gap = gap;
       best_axis = along > 0.0 ? n : Vec3(-n);
-      best_reach = reach_a;
     }
   };
   // The normals first (the usual separating axis of two flat volumes), then the edges.
@@ -56,14 +54,14 @@ ClosestPoints node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, 
              axes_b.col(k));
   }
   if (!exact || best_gap > cutoff) {
-    if (best_gap <= 0.0) return {0.0, ca, ca};  // overlapping slabs: no bound, no direction
-    return slab_bound(ca, best_axis, best_gap, best_reach);
+    if (best_gap <= 0.0) return {0.0, Vec3::Zero()};  // overlapping slabs: no bound, no direction
+    return {best_gap, best_axis};
   }
-  return rss_distance(na.rss().transformed(a_to_b.rotation, a_to_b.translation), nb.rss());
+  return slab_of(rss_distance(na.rss().transformed(a_to_b.rotation, a_to_b.translation), nb.rss()));
 }
 
-ClosestPoints triangle_plane_bound(const Triangle& tri_a, const Triangle& tri_b, const Vec3& center_a) {
-  double best_gap = -INFINITY, best_reach = 0.0;
+SlabBound triangle_plane_bound(const Triangle& tri_a, const Triangle& tri_b, const Vec3& center_a) {
+  double best_gap = -INFINITY;
   Vec3 best_axis = Vec3::Zero();
   for (const Triangle* t : {&tri_a, &tri_b}) {
     const Vec3 normal = (t->v[1] - t->v[0]).cross(t->v[2] - t->v[0]);
@@ -76,11 +74,11 @@ ClosestPoints triangle_plane_bound(const Triangle& tri_a, const Triangle& tri_b,
       min_a = std::min(min_a, pa), max_a = std::max(max_a, pa);
       min_b = std::min(min_b, pb), max_b = std::max(max_b, pb);
     }
-    if (min_b - max_a > best_gap) best_gap = min_b - max_a, best_axis = n, best_reach = max_a;
-    if (min_a - max_b > best_gap) best_gap = min_a - max_b, best_axis = -n, best_reach = -min_a;
+    if (min_b - max_a > best_gap) best_gap = min_b - max_a, best_axis = n;
+    if (min_a - max_b > best_gap) best_gap = min_a - max_b, best_axis = -n;
   }
-  if (!(best_gap > 0.0)) return {0.0, center_a, center_a};
-  return slab_bound(center_a, best_axis, best_gap, best_reach);
+  if (!(best_gap > 0.0)) return {0.0, Vec3::Zero()};
+  return {best_gap, best_axis};
 }
 
 void triangle_sphere(const Triangle& t, Vec3* center, double* radius) {

@@ -10,16 +10,10 @@
 
 #include "ccd/bvh.h"
 #include "ccd/motion.h"
+#include "ccd/slab_bound.h"
 #include "ccd/triangle_distance.h"
 
 namespace ccd {
-
-// The bound of a slab of width `gap` normal to the unit `n`, whose near side lies `reach`
-// beyond `from` along n.
-inline ClosestPoints slab_bound(const Vec3& from, const Vec3& n, double gap, double reach) {
-  const Vec3 side_a = from + reach * n;
-  return {gap, side_a, side_a + gap * n};
-}
 
 // A node in the fixed model's frame at the time looked at: what the pair bound needs of it,
 // placed once for every pair it is in (RSS-CA-ToC's split pairs the node it keeps with both
@@ -51,11 +45,11 @@ class PlacedNode {
 // `a_to_b`: the distance of their bounding spheres, then the best gap along the six
 // rectangle axes; the exact RSS distance, the dearest, only when `exact` asks for it and
 // the cheap bounds do not already exceed `cutoff`.
-ClosestPoints node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, double cutoff, bool exact);
+SlabBound node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, double cutoff, bool exact);
 
 // The same for two nodes placed for this pair alone.
-inline ClosestPoints node_pair_bound(const RssNode& na, const RssNode& nb, const Pose& a_to_b, double cutoff,
-                                     bool exact) {
+inline SlabBound node_pair_bound(const RssNode& na, const RssNode& nb, const Pose& a_to_b, double cutoff,
+                                 bool exact) {
   PlacedNode a(na, &a_to_b), b(nb, nullptr);
   return node_pair_bound(a, b, a_to_b, cutoff, exact);
 }
@@ -80,10 +74,10 @@ inline double slot_radius_bound(const RssBvh& bvh, std::int32_t slot) {
 }
 
 // The better of the two triangles' planes as separating axes: along a unit normal n the
-// pair is at least min over one side of n.x minus max over the other apart. A slab
-// bound from `center_a` (a point of tri_a's plane); distance <= 0 when neither plane
-// separates (or both triangles have no area).
-ClosestPoints triangle_plane_bound(const Triangle& tri_a, const Triangle& tri_b, const Vec3& center_a);
+// pair is at least min over one side of n.x minus max over the other apart, measured from
+// `center_a` (a point of tri_a's plane, so the projections stay small); distance <= 0
+// when neither plane separates (or both triangles have no area).
+SlabBound triangle_plane_bound(const Triangle& tri_a, const Triangle& tri_b, const Vec3& center_a);
 
 // Centroid and the farthest vertex from it: a sphere that holds the triangle.
 void triangle_sphere(const Triangle& t, Vec3* center, double* radius);

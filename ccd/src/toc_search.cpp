@@ -64,7 +64,7 @@ class TocSearch {
         } else if (e.a < 0) {  // a triangle pair, exactly: within the threshold
           contact->slot_a = ~e.a;
           contact->slot_b = e.b;
-          contact->points = e.bound;
+          contact->points = triangle_distance(slot_triangle_at(a_, ~e.a, pose_), slot_triangle_of(b_, e.b));
           *toc = now_;
           return true;
         } else {
@@ -219,7 +219,7 @@ class TocSearch {
     const double length = between.norm();
     const double far = std::max(threshold_, options_.split_ratio * (e.radius + rb));
     if (length - e.radius - rb > far) {
-      e.bound = slab_bound(e.center_a, between / length, length - e.radius - rb, e.radius);
+      e.bound = {length - e.radius - rb, between / length};
       e.split_distance = far;
       return e;
     }
@@ -229,7 +229,7 @@ class TocSearch {
       if (e.bound.distance > far) return e;
     }
     ++result_.stats.tri_tests;
-    e.bound = triangle_distance(tri_a, tri_b);
+    e.bound = slab_of(triangle_distance(tri_a, tri_b));
     e.split_distance = threshold_;
     return e;
   }
@@ -270,7 +270,7 @@ class TocSearch {
   // Queues a pair farther apart than the threshold at the end of its conservative step.
   void advance(const Evaluated& e) {
     if (now_ >= 1.0) return;  // t = 1 evaluated: farther than the threshold at the end
-    const Vec3 n = (e.bound.point_b - e.bound.point_a) * (1.0 / e.bound.distance);
+    const Vec3& n = e.bound.normal;
     const ApproachBound approach =
         !options_.directional  ? ApproachBound::undirected(velocity_, e.radius_bound)
         : options_.center_bound ? ApproachBound(velocity_, n, e.radius_bound, e.center_a - pose_.translation, e.radius)

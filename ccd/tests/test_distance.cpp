@@ -179,17 +179,17 @@ TEST(TrianglePlaneBound, IsASlabBelowTheExactDistance) {
     const Triangle b = i % 4 == 0 ? moved(a, Pose{Mat3::Identity(), random_vector(rng, uniform(rng, 0.0, 3.0))})
                                   : random_triangle(rng, random_vector(rng, uniform(rng, 0.0, 4.0)), 2.0);
     const Vec3 center = (a.v[0] + a.v[1] + a.v[2]) / 3.0;
-    const ccd::ClosestPoints bound = ccd::triangle_plane_bound(a, b, center);
+    const ccd::SlabBound bound = ccd::triangle_plane_bound(a, b, center);
     const double exact = ccd::triangle_distance(a, b).distance;
     ASSERT_LE(bound.distance, exact + 1e-12);
     if (bound.distance <= 0.0) continue;
     ++separated;
     if (bound.distance > exact - 1e-9) ++tight;
-    const Vec3 n = (bound.point_b - bound.point_a) / bound.distance;
-    for (int k = 0; k < 3; ++k) {
-      EXPECT_LE(n.dot(a.v[k] - bound.point_a), 1e-12);
-      EXPECT_GE(n.dot(b.v[k] - bound.point_b), -1e-12);
-    }
+    const Vec3& n = bound.normal;
+    EXPECT_NEAR(n.norm(), 1.0, 1e-12);
+    double max_a = -INFINITY, min_b = INFINITY;
+    for (int k = 0; k < 3; ++k) max_a = std::max(max_a, n.dot(a.v[k])), min_b = std::min(min_b, n.dot(b.v[k]));
+    EXPECT_GE(min_b - max_a, bound.distance - 1e-12);
   }
   EXPECT_GT(separated, 100);
   EXPECT_GT(tight, 20) << "parallel copies are separated by their planes exactly";

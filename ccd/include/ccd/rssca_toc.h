@@ -17,7 +17,7 @@
 #include "ccd/bvh.h"
 #include "ccd/front_list.h"
 #include "ccd/method.h"
-#include "ccd/segment_distance.h"
+#include "ccd/slab_bound.h"
 
 namespace ccd {
 
@@ -88,7 +88,7 @@ class RssCaToc final : public CcdMethod {
     // A node pair's two nodes in the placed-node stack (node_pair_bound.h), and that
     // stack's size when the pair was pushed: what it placed after is its descendants'.
     std::int32_t placed_a, placed_b, placed_end;
-    ClosestPoints bound;
+    SlabBound bound;
     Vec3 center_a;
     double radius, radius_bound;
     // Farther than this, the pair is advanced; closer, split (a node pair) or, for a
