@@ -31,31 +31,33 @@ SlabBound node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, doub
   // The separating-axis test of two oriented boxes, for rectangles swept by spheres: along
   // a unit axis n a volume reaches half its rectangle's extent along n plus its radius from
   // its centre; along its own axes that is its half length (0 along its normal).
-  // cross(i, j) = |e_i(a) . e_j(b)| gives the extent along the other volume's axes.
-  const Mat3 cross = (axes_a.transpose() * axes_b).cwiseAbs();
-  const Vec3 along_a = axes_a.transpose() * between;
-  const Vec3 along_b = axes_b.transpose() * between;
-  const double half_a[3] = {0.5 * na.length[0], 0.5 * na.length[1], 0.0};
-  const double half_b[3] = {0.5 * nb.length[0], 0.5 * nb.length[1], 0.0};
-  double best_gap = -INFINITY;
-  Vec3 best_axis = Vec3::Zero();
-  auto consider = [&](double along, double reach_a, double reach_b, const Vec3& n) {
-    const double gap = std::abs(along) - reach_a - reach_b;
-    if (gap > best_gap) {
-      best_gap = gap;
-      best_axis = along > 0.0 ? n : Vec3(-n);
-    }
-  };
-  // The normals first (the usual separating axis of two flat volumes), then the edges.
-  for (const int k : {2, 0, 1}) {
-    consider(along_a[k], half_a[k] + na.radius, half_b[0] * cross(k, 0) + half_b[1] * cross(k, 1) + nb.radius,
-             axes_a.col(k));
-    consider(along_b[k], half_a[0] * cross(0, k) + half_a[1] * cross(1, k) + na.radius, half_b[k] + nb.radius,
-             axes_b.col(k));
+  // c_ij = |e_i(a) . e_j(b)| gives the extent along the other volume's axes (the eight
+  // the six axes need, written out: Eigen's 3 x 3 product kept them in memory).
+  const Vec3 a0 = axes_a.col(0), a1 = axes_a.col(1), a2 = axes_a.col(2);
+  const Vec3 b0 = axes_b.col(0), b1 = axes_b.col(1), b2 = axes_b.col(2);
+  const double c00 = std::abs(a0.dot(b0)), c01 = std::abs(a0.dot(b1)), c02 = std::abs(a0.dot(b2));
+  const double c10 = std::abs(a1.dot(b0)), c11 = std::abs(a1.dot(b1)), c12 = std::abs(a1.dot(b2));
+  const double c20 = std::abs(a2.dot(b0)), c21 = std::abs(a2.dot(b1));
+  const double ha0 = 0.5 * na.length[0], ha1 = 0.5 * na.length[1], ra_ = na.radius;
+  const double hb0 = 0.5 * nb.length[0], hb1 = 0.5 * nb.length[1], rb_ = nb.radius;
+  // Each axis's gap: |between . n| - reach of a - reach of b. The normals first (the
+  // usual separating axis of two flat volumes), then the edges; the first best is kept.
+  const double along[6] = {a2.dot(between), b2.dot(between), a0.dot(between),
+                           b0.dot(between), a1.dot(between), b1.dot(between)};
+  const double reach_a[6] = {ra_, ha0 * c02 + ha1 * c12 + ra_, ha0 + ra_, ha0 * c00 + ha1 * c10 + ra_,
+                             ha1 + ra_, ha0 * c01 + ha1 * c11 + ra_};
+  const double reach_b[6] = {hb0 * c20 + hb1 * c21 + rb_, rb_, hb0 * c00 + hb1 * c01 + rb_, hb0 + rb_,
+                             hb0 * c10 + hb1 * c11 + rb_, hb1 + rb_};
+  int best = 0;
+  double best_gap = std::abs(along[0]) - reach_a[0] - reach_b[0];
+  for (int i = 1; i < 6; ++i) {
+    const double gap = std::abs(along[i]) - reach_a[i] - reach_b[i];
+    if (gap > best_gap) best_gap = gap, best = i;
   }
   if (!exact || best_gap > cutoff) {
     if (best_gap <= 0.0) return {0.0, Vec3::Zero()};  // overlapping slabs: no bound, no direction
-    return {best_gap, best_axis};
+    const Vec3* axis[6] = {&a2, &b2, &a0, &b0, &a1, &b1};
+    return {best_gap, along[best] > 0.0 ? *axis[best] : Vec3(-*axis[best])};
   }
   return slab_of(rss_distance(na.rss().transformed(a_to_b.rotation, a_to_b.translation), nb.rss()));
 }
