@@ -39,13 +39,23 @@ ApproachBound::ApproachBound(const RelativeVelocity& velocity, const Vec3& norma
 ApproachBound::ApproachBound(const RelativeVelocity& velocity, const Vec3& normal, double radius_bound,
                              const Vec3& center_offset, double radius)
     : about_center_(true) {
-  const double turn = normal.cross(velocity.angular).norm();
+  // The cross products as scalars (RSS-CA-ToC's every step comes here; Eigen's went
+  // through memory): n x w, and w x c.
+  const Vec3& n = normal;
+  const Vec3& w = velocity.angular;
+  const Vec3& c = center_offset;
+  const double nw_x = n.y() * w.z() - n.z() * w.y(), nw_y = n.z() * w.x() - n.x() * w.z(),
+               nw_z = n.x() * w.y() - n.y() * w.x();
+  const double turn = std::sqrt(nw_x * nw_x + nw_y * nw_y + nw_z * nw_z);
   rate_ = velocity.linear.dot(normal) + turn * radius_bound;  // eq. 3.4, as motion_bound_directional
   // A point x = c + u, |u| <= radius, moves at v + w x c(s) + w x u(s); along n that is at
   // most n.(v + w x c(s)) + |n x w| radius, and n.(w x c(s)) changes at the rate
   // n.(w x (w x c(s))), at most |w|^2 |c| in size (c turns about the origin at |w|).
-  alpha_ = normal.dot(velocity.linear + velocity.angular.cross(center_offset)) + turn * radius;
-  beta_ = 0.5 * velocity.angular.squaredNorm() * center_offset.norm();
+  const double wc_x = w.y() * c.z() - w.z() * c.y(), wc_y = w.z() * c.x() - w.x() * c.z(),
+               wc_z = w.x() * c.y() - w.y() * c.x();
+  const Vec3& v = velocity.linear;
+  alpha_ = n.x() * (v.x() + wc_x) + n.y() * (v.y() + wc_y) + n.z() * (v.z() + wc_z) + turn * radius;
+  beta_ = 0.5 * w.squaredNorm() * std::sqrt(c.x() * c.x() + c.y() * c.y() + c.z() * c.z());
 }
 
 double ApproachBound::step(double room) const {
