@@ -181,25 +181,6 @@ void RssNode::set_children(std::int32_t first, std::int32_t count) {
   packed_ = static_cast<std::uint32_t>(first) | (static_cast<std::uint32_t>(count) << kFirstBits);
 }
 
-// The rotation of the stored quaternion q = (w, x, y, z), w = sqrt(1 - x^2 - y^2 - z^2).
-// Then |q| = 1 up to the rounding of w, so the matrix is that of q itself, no division;
-// only when rounding leaves x^2 + y^2 + z^2 above 1 (w = 0) is it that of q / |q|. Either
-// way a rotation up to rounding, and the one the stored radius was measured against.
-Mat3 RssNode::axes() const {
-  const double x = orientation[0], y = orientation[1], z = orientation[2];
-  const double xyz = x * x + y * y + z * z;
-  const double w = xyz < 1.0 ? std::sqrt(1.0 - xyz) : 0.0;
-  const double s = xyz < 1.0 ? 2.0 : 2.0 / xyz;
-  const double xs = x * s, ys = y * s, zs = z * s;
-  const double wx = w * xs, wy = w * ys, wz = w * zs, xx = x * xs, xy = x * ys, xz = x * zs;
-  const double yy = y * ys, yz = y * zs, zz = z * zs;
-  Mat3 m;
-  m << 1.0 - (yy + zz), xy - wz, xz + wy,
-       xy + wz, 1.0 - (xx + zz), yz - wx,
-       xz - wy, yz + wx, 1.0 - (xx + yy);
-  return m;
-}
-
 Rss RssNode::rss() const {
   Rss r;
   r.axes = axes();

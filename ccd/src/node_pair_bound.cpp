@@ -11,7 +11,14 @@ PlacedNode::PlacedNode(const RssNode& n, const Pose* pose)
 }
 
 void PlacedNode::place_axes() {
-  axes_ = pose_ != nullptr ? Mat3(pose_->rotation * node_->axes()) : node_->axes();
+  const Mat3 own = node_->axes();
+  if (pose_ == nullptr) {
+    axes_ = own;
+  } else {  // rotation * own, as scalars (Eigen's product went through memory)
+    const Mat3& r = pose_->rotation;
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) axes_(i, j) = r(i, 0) * own(0, j) + r(i, 1) * own(1, j) + r(i, 2) * own(2, j);
+  }
   has_axes_ = true;
 }
 
