@@ -160,9 +160,14 @@ class TocSearch {
     std::size_t hole = 0;
     for (std::size_t first = 1; first < size; first = kChildren * hole + 1) {
       std::size_t earliest = first;
+      double earliest_time = queue_[first].time;
       const std::size_t end = std::min(first + kChildren, size);
-      for (std::size_t c = first + 1; c < end; ++c)
-        if (queue_[c].time < queue_[earliest].time) earliest = c;
+      for (std::size_t c = first + 1; c < end; ++c) {  // without branches: which child is earliest is a coin toss
+        const double t = queue_[c].time;
+        const bool earlier = t < earliest_time;
+        earliest = earlier ? c : earliest;
+        earliest_time = earlier ? t : earliest_time;
+      }
       queue_[hole] = queue_[earliest];
       hole = earliest;
     }
