@@ -45,16 +45,17 @@ SlabBound node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, doub
   const double c00 = std::abs(a0.dot(b0)), c01 = std::abs(a0.dot(b1)), c02 = std::abs(a0.dot(b2));
   const double c10 = std::abs(a1.dot(b0)), c11 = std::abs(a1.dot(b1)), c12 = std::abs(a1.dot(b2));
   const double c20 = std::abs(a2.dot(b0)), c21 = std::abs(a2.dot(b1));
-  const double ha0 = 0.5 * na.length[0], ha1 = 0.5 * na.length[1], ra_ = na.radius;
-  const double hb0 = 0.5 * nb.length[0], hb1 = 0.5 * nb.length[1], rb_ = nb.radius;
+  // Half lengths and radii of the two volumes (ra, rb above are their bounding spheres).
+  const double ha0 = 0.5 * na.length[0], ha1 = 0.5 * na.length[1], radius_a = na.radius;
+  const double hb0 = 0.5 * nb.length[0], hb1 = 0.5 * nb.length[1], radius_b = nb.radius;
   // Each axis's gap: |between . n| - reach of a - reach of b. The normals first (the
   // usual separating axis of two flat volumes), then the edges; the first best is kept.
   const double along[6] = {a2.dot(between), b2.dot(between), a0.dot(between),
                            b0.dot(between), a1.dot(between), b1.dot(between)};
-  const double reach_a[6] = {ra_, ha0 * c02 + ha1 * c12 + ra_, ha0 + ra_, ha0 * c00 + ha1 * c10 + ra_,
-                             ha1 + ra_, ha0 * c01 + ha1 * c11 + ra_};
-  const double reach_b[6] = {hb0 * c20 + hb1 * c21 + rb_, rb_, hb0 * c00 + hb1 * c01 + rb_, hb0 + rb_,
-                             hb0 * c10 + hb1 * c11 + rb_, hb1 + rb_};
+  const double reach_a[6] = {radius_a,       ha0 * c02 + ha1 * c12 + radius_a, ha0 + radius_a,
+                             ha0 * c00 + ha1 * c10 + radius_a, ha1 + radius_a, ha0 * c01 + ha1 * c11 + radius_a};
+  const double reach_b[6] = {hb0 * c20 + hb1 * c21 + radius_b, radius_b,       hb0 * c00 + hb1 * c01 + radius_b,
+                             hb0 + radius_b,       hb0 * c10 + hb1 * c11 + radius_b, hb1 + radius_b};
   int best = 0;
   double best_gap = std::abs(along[0]) - reach_a[0] - reach_b[0];
   for (int i = 1; i < 6; ++i) {
