@@ -127,9 +127,9 @@ class Traversal {
       }
     }
     const SlabBound d0 = bv_distance(pair[0][0], pair[0][1], result_.distance,
-                                         terminal(pair[0][0], pair[0][1], depth[0][0], depth[0][1]));
+                                     terminal(pair[0][0], pair[0][1], depth[0][0], depth[0][1]));
     const SlabBound d1 = bv_distance(pair[1][0], pair[1][1], result_.distance,
-                                         terminal(pair[1][0], pair[1][1], depth[1][0], depth[1][1]));
+                                     terminal(pair[1][0], pair[1][1], depth[1][0], depth[1][1]));
     const int near = d1.distance < d0.distance ? 1 : 0;
     const SlabBound& cn = near ? d1 : d0;
     const SlabBound& cf = near ? d0 : d1;

@@ -5,11 +5,21 @@
 #include "ccd/motion_bound.h"
 
 namespace ccd {
+namespace {
+
+// |n x w|, as scalars (every step of the searches takes it; Eigen's cross product went
+// through memory).
+double cross_norm(const Vec3& n, const Vec3& w) {
+  const double x = n.y() * w.z() - n.z() * w.y(), y = n.z() * w.x() - n.x() * w.z(), z = n.x() * w.y() - n.y() * w.x();
+  return std::sqrt(x * x + y * y + z * z);
+}
+
+}  // namespace
 
 double motion_bound_directional(const RelativeVelocity& velocity, const Vec3& normal, double radius_bound) {
   // n.(v + w x r) = v.n + r.(n x w) <= v.n + |n x w| |r|, and |r| <= radius_bound at all
   // times since the rotation is about the model origin (thesis eq. 3.4, kept signed).
-  return velocity.linear.dot(normal) + normal.cross(velocity.angular).norm() * radius_bound;
+  return velocity.linear.dot(normal) + cross_norm(normal, velocity.angular) * radius_bound;
 }
 
 double motion_bound_undirected(const RelativeVelocity& velocity, double radius_bound) {
@@ -39,18 +49,15 @@ ApproachBound::ApproachBound(const RelativeVelocity& velocity, const Vec3& norma
 ApproachBound::ApproachBound(const RelativeVelocity& velocity, const Vec3& normal, double radius_bound,
                              const Vec3& center_offset, double radius)
     : about_center_(true) {
-  // The cross products as scalars (RSS-CA-ToC's every step comes here; Eigen's went
-  // through memory): n x w, and w x c.
   const Vec3& n = normal;
   const Vec3& w = velocity.angular;
   const Vec3& c = center_offset;
-  const double nw_x = n.y() * w.z() - n.z() * w.y(), nw_y = n.z() * w.x() - n.x() * w.z(),
-               nw_z = n.x() * w.y() - n.y() * w.x();
-  const double turn = std::sqrt(nw_x * nw_x + nw_y * nw_y + nw_z * nw_z);
+  const double turn = cross_norm(n, w);
   rate_ = velocity.linear.dot(normal) + turn * radius_bound;  // eq. 3.4, as motion_bound_directional
   // A point x = c + u, |u| <= radius, moves at v + w x c(s) + w x u(s); along n that is at
   // most n.(v + w x c(s)) + |n x w| radius, and n.(w x c(s)) changes at the rate
   // n.(w x (w x c(s))), at most |w|^2 |c| in size (c turns about the origin at |w|).
+  // w x c as scalars, as cross_norm.
   const double wc_x = w.y() * c.z() - w.z() * c.y(), wc_y = w.z() * c.x() - w.x() * c.z(),
                wc_z = w.x() * c.y() - w.y() * c.x();
   const Vec3& v = velocity.linear;

@@ -62,6 +62,7 @@ class TocSearch {
           advance(e);
           stack_.pop_back();
         } else if (e.a < 0) {  // a triangle pair, exactly: within the threshold
+          // Its closest points again (the stack keeps only a pair's slab): once a query.
           contact->slot_a = ~e.a;
           contact->slot_b = e.b;
           contact->points = triangle_distance(slot_triangle_at(a_, ~e.a, pose_), slot_triangle_of(b_, e.b));
