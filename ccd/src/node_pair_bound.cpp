@@ -22,14 +22,14 @@ void PlacedNode::place_axes() {
   has_axes_ = true;
 }
 
-SlabBound node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, double cutoff, bool exact) {
+NodePairBound node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, double cutoff, bool exact) {
   const Vec3& ca = a.center();
   const double ra = a.sphere_radius(), rb = b.sphere_radius();
   const Vec3 between = b.center() - ca;
   const double sphere_reach = cutoff + ra + rb;
   if (between.squaredNorm() > sphere_reach * sphere_reach) {
     const double length = between.norm();
-    return {length - ra - rb, between / length};
+    return {{length - ra - rb, between / length}, ra >= rb};
   }
   const RssNode& na = a.node();
   const RssNode& nb = b.node();
@@ -62,12 +62,35 @@ SlabBound node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, doub
     const double gap = std::abs(along[i]) - reach_a[i] - reach_b[i];
     if (gap > best_gap) best_gap = gap, best = i;
   }
+  const bool a_reaches_farther = reach_a[best] >= reach_b[best];
   if (!exact || best_gap > cutoff) {
-    if (best_gap <= 0.0) return {0.0, Vec3::Zero()};  // overlapping slabs: no bound, no direction
+    if (best_gap <= 0.0) return {{0.0, Vec3::Zero()}, a_reaches_farther};  // overlapping slabs: no bound, no direction
     const Vec3* axis[6] = {&a2, &b2, &a0, &b0, &a1, &b1};
-    return {best_gap, along[best] > 0.0 ? *axis[best] : Vec3(-*axis[best])};
+    return {{best_gap, along[best] > 0.0 ? *axis[best] : Vec3(-*axis[best])}, a_reaches_farther};
   }
-  return slab_of(rss_distance(na.rss().transformed(a_to_b.rotation, a_to_b.translation), nb.rss()));
+  return {slab_of(rss_distance(na.rss().transformed(a_to_b.rotation, a_to_b.translation), nb.rss())),
+          a_reaches_farther};
+}
+
+SlabBound leaf_vertex_bound(const RssBvh& leaf_bvh, const RssNode& leaf, const Pose* leaf_pose, PlacedNode& other) {
+  const Vec3 n = other.axes().col(2);
+  // n.(R v + t) = (R^T n).v + n.t: the normal taken into the leaf's model frame once,
+  // rather than each vertex out of it.
+  const Vec3 n_leaf = leaf_pose != nullptr ? Vec3(leaf_pose->rotation.transpose() * n) : n;
+  const double offset = (leaf_pose != nullptr ? n.dot(leaf_pose->translation) : 0.0) - n.dot(other.center());
+  double lo = INFINITY, hi = -INFINITY;  // the leaf's vertices along n, from the other node's plane
+  for (std::int32_t s = leaf.first(); s < leaf.first() + leaf.count(); ++s)
+    for (const std::int32_t v : leaf_bvh.slot_triangle(s)) {
+      const double h = n_leaf.dot(leaf_bvh.vertex(v)) + offset;
+      lo = std::min(lo, h), hi = std::max(hi, h);
+    }
+  const double radius = other.node().radius;
+  const double beyond = lo - radius, below = -radius - hi;  // the leaf past either face
+  const double gap = std::max(beyond, below);
+  if (!(gap > 0.0)) return {0.0, Vec3::Zero()};
+  // From the leaf towards the other node, then from side a towards side b.
+  const Vec3 towards_other = beyond >= below ? Vec3(-n) : n;
+  return {gap, leaf_pose != nullptr ? towards_other : Vec3(-towards_other)};
 }
 
 SlabBound triangle_plane_bound(const Triangle& tri_a, const Triangle& tri_b, const Vec3& center_a) {

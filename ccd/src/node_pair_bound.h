@@ -41,18 +41,35 @@ class PlacedNode {
   Mat3 axes_;
 };
 
+// A node pair's slab, and which of the two volumes reaches farther into the gap along the
+// slab's axis (along the spheres' centre line, the larger sphere): splitting that one takes
+// off the larger part of what keeps the bound below the pair's distance.
+struct NodePairBound {
+  SlabBound slab;
+  bool a_reaches_farther;
+};
+
 // Node `a` of the moving model against node `b` of the fixed one, both placed at one pose
 // `a_to_b`: the distance of their bounding spheres, then the best gap along the six
 // rectangle axes; the exact RSS distance, the dearest, only when `exact` asks for it and
 // the cheap bounds do not already exceed `cutoff`.
-SlabBound node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, double cutoff, bool exact);
+NodePairBound node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, double cutoff, bool exact);
 
-// The same for two nodes placed for this pair alone.
+// The slab alone, for two nodes placed for this pair alone.
 inline SlabBound node_pair_bound(const RssNode& na, const RssNode& nb, const Pose& a_to_b, double cutoff,
                                  bool exact) {
   PlacedNode a(na, &a_to_b), b(nb, nullptr);
-  return node_pair_bound(a, b, a_to_b, cutoff, exact);
+  return node_pair_bound(a, b, a_to_b, cutoff, exact).slab;
 }
+
+// A leaf's own vertices against the other node's plane: along the other node's unit
+// normal n, that node lies within its radius of its centre's plane (the RSS rectangle's),
+// and the leaf's triangles between their lowest and highest vertex. The gap between the
+// two intervals is a slab, from the moving side towards the fixed one as every bound here
+// (distance <= 0: none). Tighter than the volumes' six axes where the leaf's few triangles
+// fill little of its own volume's reach along n. `leaf_pose`: the moving model's pose (the
+// leaf is then side a), or null for a leaf of the fixed model (side b).
+SlabBound leaf_vertex_bound(const RssBvh& leaf_bvh, const RssNode& leaf, const Pose* leaf_pose, PlacedNode& other);
 
 // Triangle `slot` of `bvh`, its vertices mapped by `pose`.
 inline Triangle slot_triangle_at(const RssBvh& bvh, std::int32_t slot, const Pose& pose) {

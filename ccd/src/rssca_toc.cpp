@@ -19,6 +19,8 @@ RssCaTocOptions rssca_toc_options(const MethodSettings& settings) {
     else if (key == "center_bound") o.center_bound = setting_switch(m, key, value);
     else if (key == "exact_rss") o.exact_rss = setting_switch(m, key, value);
     else if (key == "plane_bound") o.plane_bound = setting_switch(m, key, value);
+    else if (key == "leaf_vertices") o.leaf_vertices = setting_switch(m, key, value);
+    else if (key == "split_by_reach") o.split_by_reach = setting_switch(m, key, value);
     else if (key == "step_aging") o.step_aging = setting_switch(m, key, value);
     else if (key == "split_ratio") o.split_ratio = setting_number(m, key, value, 0.0, 1e3);
     else if (key == "contact_margin") o.contact_margin = setting_number(m, key, value, 0.0, 0.999);

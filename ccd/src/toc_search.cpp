@@ -70,8 +70,9 @@ class TocSearch {
           return true;
         } else {
           const std::int32_t a = e.a, b = e.b, placed_a = e.placed_a, placed_b = e.placed_b;
+          const bool split_a = e.split_a;
           stack_.pop_back();
-          split(a, placed_a, b, placed_b);
+          split(a, placed_a, b, placed_b, split_a);
         }
       }
     }
@@ -200,15 +201,26 @@ class TocSearch {
     return static_cast<std::int32_t>(placed_.size() - 1);
   }
 
-  // Nodes ia and ib, placed at placed_[pa] and placed_[pb].
+  // Nodes ia and ib, placed at placed_[pa] and placed_[pb]. Close, a leaf's own vertices
+  // may still keep the pair farther than the split distance.
   Evaluated node_pair(std::int32_t ia, std::int32_t pa, std::int32_t ib, std::int32_t pb) {
     ++result_.stats.bv_tests;
     PlacedNode& na = placed_[static_cast<std::size_t>(pa)];
     PlacedNode& nb = placed_[static_cast<std::size_t>(pb)];
-    Evaluated e{ia, ib, pa, pb, 0, {}, na.center(), na.sphere_radius(), na.node().radius_bound,
+    Evaluated e{ia, ib, pa, pb, 0, false, {}, na.center(), na.sphere_radius(), na.node().radius_bound,
                 std::max(threshold_, options_.split_ratio * (na.sphere_radius() + nb.sphere_radius()))};
-    e.bound = node_pair_bound(na, nb, pose_, e.split_distance, options_.exact_rss);
+    const NodePairBound bound = node_pair_bound(na, nb, pose_, e.split_distance, options_.exact_rss);
+    e.bound = bound.slab;
+    e.split_a = options_.split_by_reach ? bound.a_reaches_farther : node_size(na.node()) >= node_size(nb.node());
+    if (options_.leaf_vertices && !(e.bound.distance > e.split_distance)) {
+      if (na.node().is_leaf()) keep_wider(leaf_vertex_bound(a_, na.node(), &pose_, nb), &e.bound);
+      if (nb.node().is_leaf()) keep_wider(leaf_vertex_bound(b_, nb.node(), nullptr, na), &e.bound);
+    }
     return e;
+  }
+
+  static void keep_wider(const SlabBound& candidate, SlabBound* bound) {
+    if (candidate.distance > bound->distance) *bound = candidate;
   }
 
   // Far, a triangle pair's bound is its spheres'; close, its planes' when they keep it
@@ -216,7 +228,7 @@ class TocSearch {
   Evaluated triangle_pair(std::int32_t sa, std::int32_t sb) {
     const Triangle tri_a = slot_triangle_at(a_, sa, pose_);
     const Triangle tri_b = slot_triangle_of(b_, sb);
-    Evaluated e{~sa, sb, -1, -1, 0, {}, Vec3::Zero(), 0.0, slot_radius_bound(a_, sa), 0.0};
+    Evaluated e{~sa, sb, -1, -1, 0, false, {}, Vec3::Zero(), 0.0, slot_radius_bound(a_, sa), 0.0};
     Vec3 center_b;
     double rb;
     triangle_sphere(tri_a, &e.center_a, &e.radius);
@@ -242,8 +254,9 @@ class TocSearch {
 
   // Evaluates a close pair's children now: the far ones advanced at once, the close ones
   // stacked, the nearer on top. The node kept is paired, as placed, with both children of
-  // the other.
-  void split(std::int32_t ia, std::int32_t placed_a, std::int32_t ib, std::int32_t placed_b) {
+  // the other. `prefer_a`: the pair's choice of node to split (Evaluated::split_a) while
+  // neither is a leaf.
+  void split(std::int32_t ia, std::int32_t placed_a, std::int32_t ib, std::int32_t placed_b, bool prefer_a) {
     const RssNode& na = a_.node(ia);
     const RssNode& nb = b_.node(ib);
     if (na.is_leaf() && nb.is_leaf()) {  // the BVTT's leaves: one triangle pair each
@@ -251,8 +264,7 @@ class TocSearch {
         for (std::int32_t sb = nb.first(); sb < nb.first() + nb.count(); ++sb) look_at(triangle_pair(sa, sb));
       return;
     }
-    // Split the larger volume (as PQP).
-    const bool split_a = !na.is_leaf() && (nb.is_leaf() || node_size(na) >= node_size(nb));
+    const bool split_a = !na.is_leaf() && (nb.is_leaf() || prefer_a);
     const std::int32_t c = split_a ? na.first() : nb.first();
     const std::int32_t p0 = split_a ? place_a(c) : place_b(c), p1 = split_a ? place_a(c + 1) : place_b(c + 1);
     const Evaluated first = split_a ? node_pair(c, p0, ib, placed_b) : node_pair(ia, placed_a, c, p0);

@@ -13,6 +13,7 @@
 #include "ccd/distance_query.h"
 #include "ccd/triangle_distance.h"
 #include "test_support.h"
+#include "../src/node_pair_bound.h"  // internal: the slab bounds of the searches
 
 using namespace ccd_test;
 using ccd::FrontList;
@@ -535,4 +536,57 @@ TEST(DistanceQuery, EmptyStartFrontAndSameTreeBothSides) {
   const Pose apart{Mat3::Identity(), Vec3(10.5, 0.3, 0.0)};
   const ccd::DistanceResult r = ccd::distance_query(bvh, bvh, apart, ccd::root_front(bvh), ccd::kFullDepth, front);
   expect_exact_distance(a, a, apart, r, all_pairs(a, a, apart));
+}
+
+// ---------------------------------------------------------------- RSS-CA-ToC's leaf bound
+
+TEST(LeafVertexBound, IsASlabBelowTheExactDistance) {
+  // A close pair with a leaf, bounded by the leaf's own vertices along the other node's
+  // normal: never above the exact distance of the pair's triangles, and a true slab (every
+  // vertex of the moving side on its near side, every vertex of the fixed side beyond it),
+  // a leaf of either model against nodes of every size.
+  const Mesh ma = sphere_mesh(1.0, 12, 16, 0.15), mb = random_triangle_soup(300, 3.0, 0.8, 7);
+  const RssBvh a(ma), b(mb);
+  const TreeWalk wa = walk(a), wb = walk(b);
+  std::vector<std::int32_t> leaves_a, leaves_b;
+  for (std::int32_t i = 0; i < static_cast<std::int32_t>(a.nodes().size()); ++i)
+    if (a.node(i).is_leaf()) leaves_a.push_back(i);
+  for (std::int32_t i = 0; i < static_cast<std::int32_t>(b.nodes().size()); ++i)
+    if (b.node(i).is_leaf()) leaves_b.push_back(i);
+  std::mt19937 rng(404);
+  auto pick = [&](const std::vector<std::int32_t>& from) {
+    return from[std::uniform_int_distribution<std::size_t>(0, from.size() - 1)(rng)];
+  };
+  auto any_node = [&](const RssBvh& bvh) {
+    return std::uniform_int_distribution<std::int32_t>(0, static_cast<std::int32_t>(bvh.nodes().size()) - 1)(rng);
+  };
+  int separated = 0;
+  for (int i = 0; i < 3000; ++i) {
+    SCOPED_TRACE("case " + std::to_string(i));
+    const Pose pose = random_pose(rng, 3.0);
+    const bool leaf_moves = i % 2 == 0;
+    const std::int32_t ia = leaf_moves ? pick(leaves_a) : any_node(a);
+    const std::int32_t ib = leaf_moves ? any_node(b) : pick(leaves_b);
+    ccd::PlacedNode pa(a.node(ia), &pose), pb(b.node(ib), nullptr);
+    const ccd::SlabBound bound = leaf_moves ? ccd::leaf_vertex_bound(a, a.node(ia), &pose, pb)
+                                            : ccd::leaf_vertex_bound(b, b.node(ib), nullptr, pa);
+    double exact = INFINITY, max_a = -INFINITY, min_b = INFINITY;
+    for (std::int32_t sa : wa.slots[ia]) {
+      const Triangle ta = ccd::slot_triangle_at(a, sa, pose);
+      for (const Vec3& v : ta.v) max_a = std::max(max_a, bound.normal.dot(v));
+      for (std::int32_t sb : wb.slots[ib])
+        exact = std::min(exact, ccd::triangle_distance(ta, ccd::slot_triangle_of(b, sb)).distance);
+    }
+    for (std::int32_t sb : wb.slots[ib])
+      for (const Vec3& v : ccd::slot_triangle_of(b, sb).v) min_b = std::min(min_b, bound.normal.dot(v));
+    ASSERT_LE(bound.distance, exact + 1e-9);
+    if (bound.distance <= 0.0) {
+      EXPECT_EQ(bound.normal.norm(), 0.0);
+      continue;
+    }
+    ++separated;
+    EXPECT_NEAR(bound.normal.norm(), 1.0, 1e-9);
+    EXPECT_GE(min_b - max_a, bound.distance - 1e-9);
+  }
+  EXPECT_GT(separated, 300);
 }

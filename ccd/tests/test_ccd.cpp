@@ -439,6 +439,12 @@ std::vector<MethodUnderTest> technique_variants() {
   t.plane_bound = false;
   v.push_back(rssca_toc_with("toc_no_plane_bound", t));
   t = {};
+  t.leaf_vertices = false;
+  v.push_back(rssca_toc_with("toc_no_leaf_vertices", t));
+  t = {};
+  t.split_by_reach = false;
+  v.push_back(rssca_toc_with("toc_no_split_by_reach", t));
+  t = {};
   t.step_aging = false;
   v.push_back(rssca_toc_with("toc_no_step_aging", t));
   t = {};
@@ -467,6 +473,7 @@ std::vector<MethodUnderTest> technique_variants() {
   v.push_back(rssca_toc_with("toc_longest_axis_hierarchy", t));
   t = {};
   t.sphere_stage = t.directional = t.center_bound = t.exact_rss = t.plane_bound = t.step_aging = false;
+  t.leaf_vertices = t.split_by_reach = false;
   t.bvh.split = ccd::BvhOptions::Split::longest_axis;
   v.push_back(rssca_toc_with("toc_everything_off", t));
   return v;
@@ -808,6 +815,8 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
                                                     {"center_bound", "false"},
                                                     {"exact_rss", "on"},
                                                     {"plane_bound", "off"},
+                                                    {"leaf_vertices", "off"},
+                                                    {"split_by_reach", "off"},
                                                     {"step_aging", "off"},
                                                     {"memory_budget", "80"},
                                                     {"split_ratio", "0.5"},
@@ -820,6 +829,8 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
   EXPECT_FALSE(o.center_bound);
   EXPECT_TRUE(o.exact_rss);
   EXPECT_FALSE(o.plane_bound);
+  EXPECT_FALSE(o.leaf_vertices);
+  EXPECT_FALSE(o.split_by_reach);
   EXPECT_FALSE(o.step_aging);
   EXPECT_EQ(o.memory_budget, 80.0);
   EXPECT_EQ(o.split_ratio, 0.5);

@@ -30,6 +30,8 @@ struct RssCaTocOptions {
   bool center_bound = true;    // also the bound about the moving side's own centre (motion_bound.h)
   bool exact_rss = false;      // the exact RSS distance where the cheap bounds would split a pair
   bool plane_bound = true;     // a close triangle pair's planes as separating axes before its exact distance
+  bool leaf_vertices = true;   // a close pair with a leaf: the leaf's vertices along the other node's normal
+  bool split_by_reach = true;  // split the node reaching farther along the bound's axis; off: the larger (PQP)
   // The features query starts from the waiting pairs that may be closer than the contact,
   // each judged by its own step's certificate; off: by eq. 3.5 over its whole wait.
   bool step_aging = true;
@@ -52,9 +54,9 @@ struct RssCaTocOptions {
   BvhOptions bvh{2, BvhOptions::Split::area_heuristic};
 };
 
-// Reads "key=value" settings (stage1, directional, center_bound, exact_rss, plane_bound, step_aging, split_ratio,
-// contact_margin, max_evaluations, memory_budget, leaf_size, hierarchy_split); throws std::invalid_argument naming an
-// unknown key or a bad value.
+// Reads "key=value" settings (stage1, directional, center_bound, exact_rss, plane_bound, leaf_vertices,
+// split_by_reach, step_aging, split_ratio, contact_margin, max_evaluations, memory_budget, leaf_size,
+// hierarchy_split); throws std::invalid_argument naming an unknown key or a bad value.
 RssCaTocOptions rssca_toc_options(const MethodSettings& settings);
 
 class RssCaToc final : public CcdMethod {
@@ -88,6 +90,7 @@ class RssCaToc final : public CcdMethod {
     // A node pair's two nodes in the placed-node stack (node_pair_bound.h), and that
     // stack's size when the pair was pushed: what it placed after is its descendants'.
     std::int32_t placed_a, placed_b, placed_end;
+    bool split_a;  // which node a split divides (RssCaTocOptions::split_by_reach)
     SlabBound bound;
     Vec3 center_a;
     double radius, radius_bound;
