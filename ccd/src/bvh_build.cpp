@@ -51,8 +51,7 @@ class Builder {
   // `fitted_already`: the range's fit when the split that made it has one (the same
   // points in the same order, so the same fit).
   int build(std::int32_t index, std::int32_t begin, std::int32_t end, const Rss* fitted_already = nullptr) {
-    gather(begin, end);
-    const Rss fitted = fitted_already != nullptr ? *fitted_already : rss_fit(points_, fit_scratch_);
+    const Rss fitted = fit(begin, end, fitted_already);
     store(nodes_[index], fitted, points_);
 
     const std::int32_t count = end - begin;
@@ -133,10 +132,11 @@ class Builder {
       for (std::int32_t v : mesh_.triangles[order_[s]]) points_.push_back(mesh_.vertices[v]);
   }
 
-  // The RSS fit of order_[begin, end)'s triangles, whose vertices it leaves in points_.
-  Rss fit(std::int32_t begin, std::int32_t end) {
+  // The RSS fit of order_[begin, end)'s triangles, whose vertices it leaves in points_;
+  // `known`, when given, is that fit already made.
+  Rss fit(std::int32_t begin, std::int32_t end, const Rss* known = nullptr) {
     gather(begin, end);
-    return rss_fit(points_, fit_scratch_);
+    return known != nullptr ? *known : rss_fit(points_, fit_scratch_);
   }
 
   // Rounds the fit to single precision, then measures the radius against the volume that
