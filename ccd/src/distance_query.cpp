@@ -91,8 +91,6 @@ class Traversal {
     return stop_depth_ != kFullDepth && !splittable(a_.node(ia), da) && !splittable(b_.node(ib), db);
   }
 
-  static double node_size(const RssNode& n) { return n.length[0] + n.length[1] + 2.0f * n.radius; }
-
   void visit(std::int32_t ia, std::int32_t ib, int da, int db, const SlabBound& c) {
     const RssNode& na = a_.node(ia);
     const RssNode& nb = b_.node(ib);
@@ -115,7 +113,7 @@ class Traversal {
     // Descend the larger volume (as PQP), the closer child pair first.
     std::int32_t pair[2][2];
     int depth[2][2];
-    if (split_a && (!split_b || node_size(na) >= node_size(nb))) {
+    if (split_a && (!split_b || split_size(na) >= split_size(nb))) {
       for (int k = 0; k < 2; ++k) {
         pair[k][0] = na.first() + k, pair[k][1] = ib;
         depth[k][0] = da + 1, depth[k][1] = db;

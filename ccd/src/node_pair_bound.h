@@ -41,6 +41,11 @@ class PlacedNode {
   Mat3 axes_;
 };
 
+// PQP's measure of which of a pair's two volumes to split, the larger: its rectangle's
+// length and width plus its diameter (in single precision, as stored). RSS-CA's distance
+// query splits by it; RSS-CA-ToC with split_by_reach off.
+inline double split_size(const RssNode& n) { return n.length[0] + n.length[1] + 2.0f * n.radius; }
+
 // A node pair's slab, and which of the two volumes reaches farther into the gap along the
 // slab's axis (along the spheres' centre line, the larger sphere): splitting that one takes
 // off the larger part of what keeps the bound below the pair's distance.

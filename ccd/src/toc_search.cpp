@@ -211,7 +211,7 @@ class TocSearch {
                 std::max(threshold_, options_.split_ratio * (na.sphere_radius() + nb.sphere_radius()))};
     const NodePairBound bound = node_pair_bound(na, nb, pose_, e.split_distance, options_.exact_rss);
     e.bound = bound.slab;
-    e.split_a = options_.split_by_reach ? bound.a_reaches_farther : node_size(na.node()) >= node_size(nb.node());
+    e.split_a = options_.split_by_reach ? bound.a_reaches_farther : split_size(na.node()) >= split_size(nb.node());
     if (options_.leaf_vertices && !(e.bound.distance > e.split_distance)) {
       if (na.node().is_leaf()) keep_wider(leaf_vertex_bound(a_, na.node(), &pose_, nb), &e.bound);
       if (nb.node().is_leaf()) keep_wider(leaf_vertex_bound(b_, nb.node(), nullptr, na), &e.bound);
@@ -299,8 +299,6 @@ class TocSearch {
     const double next = now_ + approach.step(e.bound.distance - clearance_);
     wait({std::min(next, 1.0), round_down(now_), round_down(e.bound.distance), e.a, e.b});
   }
-
-  static double node_size(const RssNode& n) { return n.length[0] + n.length[1] + 2.0f * n.radius; }
 
   const RssBvh& a_;
   const RssBvh& b_;
