@@ -155,6 +155,22 @@ merge:
 goals:
 	$(PYTHON) experiments/checks/check_goals.py $(RESULTS_DIR)
 
+# The cells and the goals on frames the suite was not developed on: each of SHOOT_SETS drawn
+# again from its own distribution with SEED (experiments/runners/seed_frames.py), the drops
+# with SEED; into SEED_DIR, results/ untouched. As long as the cells of `make reproduce`.
+SEED ?= 101
+SEED_DIR ?= $(BUILD_DIR)/seed-$(SEED)
+.PHONY: seed-check
+seed-check: deps build
+	$(PYTHON) experiments/runners/seed_frames.py --gen-frames $(SHARED_DIR)/bench/gen_frames.py \
+	  --frames-dir $(FRAMES_DIR) --sets "$(SHOOT_SETS)" --seed $(SEED) --out-dir $(SEED_DIR)/frames --python $(PYTHON)
+	rm -rf $(SEED_DIR)/results/reference $(SEED_DIR)/results/parts && mkdir -p $(SEED_DIR)/results
+	$(PYTHON) experiments/runners/machine_info.py $(SEED_DIR)/results/machine.json --build-dir $(BUILD_DIR) \
+	  --outputs $(SEED_DIR)/results --command "make seed-check SEED=$(SEED)$(if $(QUICK), QUICK=$(QUICK))"
+	$(MAKE) --no-print-directory cells run-cells merge goals RESULTS_DIR=$(SEED_DIR)/results \
+	  FRAMES_DIR=$(SEED_DIR)/frames SHOOT_SETS="$(foreach s,$(SHOOT_SETS),$(s)-seed$(SEED))" \
+	  DROP_ARGS="$(DROP_ARGS) --seed $(SEED)"
+
 # The shoot-1 driver of the RSS-CA and baselines issues: every method on the torus knot
 # and the golf ball, with the RSS-CA issue's targets against what it measured.
 bench: build

@@ -66,6 +66,17 @@ def test_goals_of_the_improved_method(tmp_path):
     assert "| rssca-toc | average <= 0.2 x fcl-oriented | shoot | shoot-3 | golf.obj | 0.01 / 1 ms = 0.01 |" in text
 
 
+def test_the_shoot_1_targets_hold_on_its_other_seeds_only(tmp_path):
+    """shoot-1-seed7 is shoot-1's distribution (seed_frames.py's name); shoot-11 is another set."""
+    rows = [r for s in ("shoot-1-seed7", "shoot-11") for r in frames("rssca-toc", [300] * 4, frame_set=s)]
+    models = [model_row("rssca-toc", 90, s) for s in ("shoot-1-seed7", "shoot-11")]
+    done = run(os.path.join(CHECKS, "check_goals.py"), results(tmp_path, rows, models))
+    assert done.returncode == 0, done.stderr
+    assert "| rssca-toc | golf ball shoot-1 average | shoot | shoot-1-seed7 | golf.obj | 0.300 ms | <= 0.2 ms | MISSED |" \
+        in done.stdout
+    assert "golf ball shoot-1 average | shoot | shoot-11" not in done.stdout
+
+
 def test_same_answers_sees_a_changed_toc_but_not_a_changed_time(tmp_path):
     rows = frames("rssca", [100, 200])
     a = results(tmp_path / "a", rows, [model_row("rssca", 100)])

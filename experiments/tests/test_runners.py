@@ -188,3 +188,51 @@ def test_sweep_refuses_an_ablation_without_one(tmp_path):
                            "--ablation-frames", "G.json", "--ablation-models", "car.stl",
                            "--ablation-methods", "fcl-oriented"], capture_output=True, text=True)
     assert done.returncode == 1 and "not: fcl-oriented" in done.stderr
+
+
+# A stand-in gen_frames.py: writes its arguments where the frames would be.
+GEN_FRAMES = """import json, sys
+print(json.dumps({"scenario": "shoot", "argv": sys.argv[1:]}))
+"""
+SHARED_BENCH = os.path.join(HERE, "..", "..", "..", "shared", "bench")
+
+
+def seed_frames(frames_dir, gen_frames, sets, seed, out_dir):
+    return subprocess.run([sys.executable, os.path.join(RUNNERS, "seed_frames.py"), "--gen-frames", str(gen_frames),
+                           "--frames-dir", str(frames_dir), "--sets", sets, "--seed", str(seed),
+                           "--out-dir", str(out_dir)], capture_output=True, text=True)
+
+
+def test_seed_frames_draw_each_set_with_its_own_options(tmp_path):
+    """A recorded generator field gives the flags; a file without one (shoot-1) the defaults."""
+    (tmp_path / "gen.py").write_text(GEN_FRAMES)
+    (tmp_path / "shoot-4.json").write_text(json.dumps(
+        {"scenario": "shoot", "seed": 4, "generator": {"frames": 200, "distance": 150.0, "jitter": 25.0, "angle": 3.0}}))
+    (tmp_path / "shoot-1.json").write_text(json.dumps({"scenario": "shoot", "seed": 1}))
+    done = seed_frames(tmp_path, tmp_path / "gen.py", "shoot-1 shoot-4", 17, tmp_path / "out")
+    assert done.returncode == 0, done.stderr
+    drawn = json.loads((tmp_path / "out" / "shoot-4-seed17.json").read_text())
+    assert drawn["argv"] == ["--seed", "17", "--frames", "200", "--distance", "150.0", "--jitter", "25.0",
+                             "--angle", "3.0"]
+    assert json.loads((tmp_path / "out" / "shoot-1-seed17.json").read_text())["argv"] == ["--seed", "17"]
+
+
+def test_seed_frames_refuse_what_they_cannot_draw_again(tmp_path):
+    (tmp_path / "gen.py").write_text(GEN_FRAMES)
+    (tmp_path / "drop-golf.json").write_text(json.dumps({"scenario": "drop"}))
+    (tmp_path / "shoot-9.json").write_text(json.dumps({"scenario": "shoot", "generator": {"frames": 200}}))
+    for frame_set, says in [("drop-golf", "not a shoot frame set"), ("shoot-9", "lacks some of"),
+                            ("shoot-5", "No such file")]:
+        done = seed_frames(tmp_path, tmp_path / "gen.py", frame_set, 3, tmp_path / "out")
+        assert done.returncode == 2 and says in done.stderr, (frame_set, done.stderr)
+        assert not (tmp_path / "out" / f"{frame_set}-seed3.json").exists()
+
+
+@pytest.mark.skipif(not os.path.isdir(SHARED_BENCH), reason="../shared/bench not beside the repository")
+def test_seed_frames_with_the_public_seed_give_the_public_set(tmp_path):
+    """The recorded options are the whole distribution: shoot-3's own seed draws shoot-3 again."""
+    done = seed_frames(os.path.join(SHARED_BENCH, "frames"), os.path.join(SHARED_BENCH, "gen_frames.py"), "shoot-3", 3,
+                       tmp_path)
+    assert done.returncode == 0, done.stderr
+    with open(os.path.join(SHARED_BENCH, "frames", "shoot-3.json")) as public:
+        assert (tmp_path / "shoot-3-seed3.json").read_text() == public.read()
