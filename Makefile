@@ -68,6 +68,11 @@ export FAST_CACHE_DIR ?= $(RESULTS_DIR)/cache/fast
 PROVENANCE = mkdir -p $(RESULTS_DIR)/provenance && $(PYTHON) experiments/runners/machine_info.py \
   $(RESULTS_DIR)/provenance/$@.json --build-dir $(BUILD_DIR) --command "make $@$(if $(QUICK), QUICK=$(QUICK))" \
   --outputs $(RESULTS_DIR) --outputs $(PAPER_DIR)/numbers.tex --outputs $(PAPER_DIR)/paper.pdf
+# A fresh run into folder $(1): its references and cell parts removed, then the machine and
+# the command $(2) recorded in $(1)/machine.json ($(3): further paths the run writes).
+START_RUN = rm -rf $(1)/reference $(1)/parts && mkdir -p $(1) && \
+  $(PYTHON) experiments/runners/machine_info.py $(1)/machine.json --build-dir $(BUILD_DIR) --outputs $(1) $(3) \
+  --command "$(2)"
 # A step of `make reproduce`, with the time it took.
 STEP = s=$$(date +%s); $(MAKE) --no-print-directory $(1) && echo "reproduce: make $(1) took $$(( $$(date +%s) - s )) s"
 
@@ -110,11 +115,7 @@ test: deps build
 # Every scenario from scratch: references, every cell, then the rest, into RESULTS_DIR.
 # RUN_WITH=slurm stops after writing the job script: submit it, then `make finish`.
 reproduce: deps build
-	rm -rf $(RESULTS_DIR)/reference $(RESULTS_DIR)/parts
-	mkdir -p $(RESULTS_DIR)
-	$(PYTHON) experiments/runners/machine_info.py $(RESULTS_DIR)/machine.json --build-dir $(BUILD_DIR) \
-	  --outputs $(RESULTS_DIR) --outputs $(PAPER_DIR)/numbers.tex --outputs $(PAPER_DIR)/paper.pdf \
-	  --command "make reproduce$(if $(QUICK), QUICK=$(QUICK))$(if $(filter-out serial,$(RUN_WITH)), RUN_WITH=$(RUN_WITH))"
+	$(call START_RUN,$(RESULTS_DIR),make reproduce$(if $(QUICK), QUICK=$(QUICK))$(if $(filter-out serial,$(RUN_WITH)), RUN_WITH=$(RUN_WITH)),--outputs $(PAPER_DIR)/numbers.tex --outputs $(PAPER_DIR)/paper.pdf)
 	@$(call STEP,cells)
 	@$(call STEP,run-cells)
 ifeq ($(RUN_WITH),slurm)
@@ -156,7 +157,8 @@ goals:
 	$(PYTHON) experiments/checks/check_goals.py $(RESULTS_DIR)
 
 # The cells and the goals on frames the suite was not developed on: each of SHOOT_SETS drawn
-# again from its own distribution with SEED (experiments/runners/seed_frames.py), the drops
+# again from its own distribution with SEED (experiments/runners/seed_frames.py, whose set
+# names SET-seedSEED the sub-make's SHOOT_SETS repeat), the drops
 # with SEED; into SEED_DIR, results/ untouched. As long as the cells of `make reproduce`.
 SEED ?= 101
 SEED_DIR ?= $(BUILD_DIR)/seed-$(SEED)
@@ -164,9 +166,7 @@ SEED_DIR ?= $(BUILD_DIR)/seed-$(SEED)
 seed-check: deps build
 	$(PYTHON) experiments/runners/seed_frames.py --gen-frames $(SHARED_DIR)/bench/gen_frames.py \
 	  --frames-dir $(FRAMES_DIR) --sets "$(SHOOT_SETS)" --seed $(SEED) --out-dir $(SEED_DIR)/frames --python $(PYTHON)
-	rm -rf $(SEED_DIR)/results/reference $(SEED_DIR)/results/parts && mkdir -p $(SEED_DIR)/results
-	$(PYTHON) experiments/runners/machine_info.py $(SEED_DIR)/results/machine.json --build-dir $(BUILD_DIR) \
-	  --outputs $(SEED_DIR)/results --command "make seed-check SEED=$(SEED)$(if $(QUICK), QUICK=$(QUICK))"
+	$(call START_RUN,$(SEED_DIR)/results,make seed-check SEED=$(SEED)$(if $(QUICK), QUICK=$(QUICK)))
 	$(MAKE) --no-print-directory cells run-cells merge goals RESULTS_DIR=$(SEED_DIR)/results \
 	  FRAMES_DIR=$(SEED_DIR)/frames SHOOT_SETS="$(foreach s,$(SHOOT_SETS),$(s)-seed$(SEED))" \
 	  DROP_ARGS="$(DROP_ARGS) --seed $(SEED)"

@@ -67,12 +67,16 @@ def test_goals_of_the_improved_method(tmp_path):
 
 
 def test_the_shoot_1_targets_hold_on_its_other_seeds_only(tmp_path):
-    """shoot-1-seed7 is shoot-1's distribution (seed_frames.py's name); shoot-11 is another set."""
-    rows = [r for s in ("shoot-1-seed7", "shoot-11") for r in frames("rssca-toc", [300] * 4, frame_set=s)]
-    models = [model_row("rssca-toc", 90, s) for s in ("shoot-1-seed7", "shoot-11")]
+    """shoot-1 drawn again with seed 7 is shoot-1's distribution, by the name seed_frames.py gives
+    it; shoot-11 is another set."""
+    sys.path.insert(0, RUNNERS)
+    import seed_frames  # noqa: E402
+    redrawn = seed_frames.seed_set_name("shoot-1", 7)
+    rows = [r for s in (redrawn, "shoot-11") for r in frames("rssca-toc", [300] * 4, frame_set=s)]
+    models = [model_row("rssca-toc", 90, s) for s in (redrawn, "shoot-11")]
     done = run(os.path.join(CHECKS, "check_goals.py"), results(tmp_path, rows, models))
     assert done.returncode == 0, done.stderr
-    assert "| rssca-toc | golf ball shoot-1 average | shoot | shoot-1-seed7 | golf.obj | 0.300 ms | <= 0.2 ms | MISSED |" \
+    assert f"| rssca-toc | golf ball shoot-1 average | shoot | {redrawn} | golf.obj | 0.300 ms | <= 0.2 ms | MISSED |" \
         in done.stdout
     assert "golf ball shoot-1 average | shoot | shoot-11" not in done.stdout
 
