@@ -25,6 +25,7 @@ RssCaTocOptions rssca_toc_options(const MethodSettings& settings) {
     else if (key == "split_ratio") o.split_ratio = setting_number(m, key, value, 0.0, 1e3);
     else if (key == "contact_margin") o.contact_margin = setting_number(m, key, value, 0.0, 0.999);
     else if (key == "memory_budget") o.memory_budget = setting_number(m, key, value, 0.0, 1e9);
+    else if (key == "memory_floor") o.memory_floor = setting_number(m, key, value, 0.0, 1e12);
     else if (key == "max_evaluations") o.max_evaluations = static_cast<std::int64_t>(setting_number(m, key, value, 1.0, 1e12));
     else if (key == "leaf_size") o.bvh.max_leaf_triangles = static_cast<int>(setting_number(m, key, value, 1.0, 64.0));
     else if (key == "hierarchy_split") o.bvh.split = setting_bvh_split(m, key, value);
@@ -38,9 +39,10 @@ RssCaToc::RssCaToc(const Mesh& moving, const Mesh& fixed, const RssCaTocOptions&
       fixed_(&moving == &fixed ? moving_ : std::make_shared<RssBvh>(fixed, options.bvh)),
       options_(options) {
   // Each waiting pair costs its heap entry and, at most, a quarter of a front entry of the
-  // features query (which starts from the root when more would be needed).
-  const double left = options.memory_budget * static_cast<double>(moving.triangle_count()) -
-                      static_cast<double>(moving_->memory_bytes());
+  // features query (which starts from the root when more would be needed); never less
+  // than the floor.
+  const double left = std::max(options.memory_floor, options.memory_budget * static_cast<double>(moving.triangle_count()) -
+                                                         static_cast<double>(moving_->memory_bytes()));
   max_waiting_ = options.memory_budget > 0.0
                      ? static_cast<std::size_t>(std::max(16.0, left / (sizeof(TimedPair) + sizeof(FrontNode) / 4.0)))
                      : std::numeric_limits<std::size_t>::max();

@@ -449,6 +449,7 @@ std::vector<MethodUnderTest> technique_variants() {
   v.push_back(rssca_toc_with("toc_no_step_aging", t));
   t = {};
   t.memory_budget = 1e-9;  // room for 16 waiting pairs: the search restarts from the root again and again
+  t.memory_floor = 0.0;
   v.push_back(rssca_toc_with("toc_memory_budget_tiny", t));
   t = {};
   t.memory_budget = 0.0;  // no limit
@@ -819,6 +820,7 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
                                                     {"split_by_reach", "off"},
                                                     {"step_aging", "off"},
                                                     {"memory_budget", "80"},
+                                                    {"memory_floor", "1024"},
                                                     {"split_ratio", "0.5"},
                                                     {"contact_margin", "0.99"},
                                                     {"leaf_size", "4"},
@@ -833,6 +835,7 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
   EXPECT_FALSE(o.split_by_reach);
   EXPECT_FALSE(o.step_aging);
   EXPECT_EQ(o.memory_budget, 80.0);
+  EXPECT_EQ(o.memory_floor, 1024.0);
   EXPECT_EQ(o.split_ratio, 0.5);
   EXPECT_EQ(o.contact_margin, 0.99);
   EXPECT_EQ(o.bvh.max_leaf_triangles, 4);
@@ -853,6 +856,7 @@ TEST(RssCaTocInterface, MemoryBudgetRestartsTheSearch) {
   const Mesh moving = small_torus(), fixed = small_soup();
   RssCaTocOptions tiny, unbounded;
   tiny.memory_budget = 1e-9;
+  tiny.memory_floor = 0.0;
   unbounded.memory_budget = 0.0;
   ccd::RssCaToc a(moving, fixed, tiny), b(moving, fixed, unbounded);
   int same = 0, contacts = 0;
@@ -863,6 +867,27 @@ TEST(RssCaTocInterface, MemoryBudgetRestartsTheSearch) {
   }
   EXPECT_GT(contacts, 5);
   EXPECT_LT(same, 40) << "no query restarted: the budget was never reached";
+}
+
+TEST(RssCaTocInterface, MemoryFloorSparesASmallModelTheRestarts) {
+  // A 12-triangle box's budget (120 bytes a triangle) is less than its hierarchy: without
+  // the floor the heap would have room for 16 pairs and the search would restart.
+  const Mesh box = box_mesh(Vec3(20, 20, 20), 1);
+  RssCaTocOptions unbounded, no_floor;
+  unbounded.memory_budget = 0.0;
+  no_floor.memory_floor = 0.0;
+  ccd::RssCaToc floored(box, box), a(box, box, no_floor), b(box, box, unbounded);
+  int same_floored = 0, same_no_floor = 0, contacts = 0, queries = 0;
+  for (const CcdQuery& q : shoot_queries(30, 40)) {
+    const CcdResult r = b.query(q);
+    contacts += r.collide;
+    ++queries;
+    same_floored += floored.query(q).stats.bv_tests == r.stats.bv_tests;
+    same_no_floor += a.query(q).stats.bv_tests == r.stats.bv_tests;
+  }
+  EXPECT_GT(contacts, 5);
+  EXPECT_EQ(same_floored, queries);
+  EXPECT_LT(same_no_floor, queries) << "the box never filled 16 pairs: the test shows nothing";
 }
 
 TEST(RssCaTocInterface, RejectsABadThresholdAndReportsGivingUp) {

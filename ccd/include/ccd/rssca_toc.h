@@ -49,14 +49,19 @@ struct RssCaTocOptions {
   // they fill it the search starts again from the root pair at the earliest waiting time
   // (ccd/README.md, "Memory"): a cap against runaway heaps, not a setting to run at.
   double memory_budget = 120.0;
+  // Bytes of room the waiting pairs always have, whatever the budget leaves (0: none). A
+  // model of a few thousand triangles or fewer has a budget the hierarchy nearly fills
+  // (a 12-triangle cube's is less than its hierarchy): the cap would buy only restarts,
+  // for memory too small to matter.
+  double memory_floor = 65536.0;
   // The hierarchy: split by the area heuristic (bvh.h), which leaves fewer pairs to
   // evaluate than PQP's rule (longest_axis, RSS-CA's) on every public model.
   BvhOptions bvh{2, BvhOptions::Split::area_heuristic};
 };
 
 // Reads "key=value" settings (stage1, directional, center_bound, exact_rss, plane_bound, leaf_vertices,
-// split_by_reach, step_aging, split_ratio, contact_margin, max_evaluations, memory_budget, leaf_size,
-// hierarchy_split); throws std::invalid_argument naming an unknown key or a bad value.
+// split_by_reach, step_aging, split_ratio, contact_margin, max_evaluations, memory_budget,
+// memory_floor, leaf_size, hierarchy_split); throws std::invalid_argument naming an unknown key or a bad value.
 RssCaTocOptions rssca_toc_options(const MethodSettings& settings);
 
 class RssCaToc final : public CcdMethod {
