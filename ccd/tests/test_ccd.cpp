@@ -452,8 +452,8 @@ std::vector<MethodUnderTest> technique_variants() {
   t.memory_floor = 0.0;
   v.push_back(rssca_toc_with("toc_memory_budget_tiny", t));
   t = {};
-  t.memory_budget = 0.0;  // no limit
-  v.push_back(rssca_toc_with("toc_memory_budget_none", t));
+  t.memory_budget = 120.0;  // a cap, as a user may set it (the default has none)
+  v.push_back(rssca_toc_with("toc_memory_budget_120", t));
   for (double ratio : {0.0, 0.03, 1.0, 4.0}) {
     t = {};
     t.split_ratio = ratio;
@@ -870,19 +870,20 @@ TEST(RssCaTocInterface, MemoryBudgetRestartsTheSearch) {
 }
 
 TEST(RssCaTocInterface, MemoryFloorSparesASmallModelTheRestarts) {
-  // A 12-triangle box's budget (120 bytes a triangle) is less than its hierarchy: without
+  // A 12-triangle box's budget at 120 bytes a triangle is less than its hierarchy: without
   // the floor the heap would have room for 16 pairs and the search would restart.
   const Mesh box = box_mesh(Vec3(20, 20, 20), 1);
-  RssCaTocOptions unbounded, no_floor;
+  RssCaTocOptions unbounded, floored, no_floor;
   unbounded.memory_budget = 0.0;
+  floored.memory_budget = no_floor.memory_budget = 120.0;
   no_floor.memory_floor = 0.0;
-  ccd::RssCaToc floored(box, box), a(box, box, no_floor), b(box, box, unbounded);
+  ccd::RssCaToc with_floor(box, box, floored), a(box, box, no_floor), b(box, box, unbounded);
   int same_floored = 0, same_no_floor = 0, contacts = 0, queries = 0;
   for (const CcdQuery& q : shoot_queries(30, 40)) {
     const CcdResult r = b.query(q);
     contacts += r.collide;
     ++queries;
-    same_floored += floored.query(q).stats.bv_tests == r.stats.bv_tests;
+    same_floored += with_floor.query(q).stats.bv_tests == r.stats.bv_tests;
     same_no_floor += a.query(q).stats.bv_tests == r.stats.bv_tests;
   }
   EXPECT_GT(contacts, 5);

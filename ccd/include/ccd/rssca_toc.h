@@ -44,15 +44,15 @@ struct RssCaTocOptions {
   // stepped over (ccd/README.md).
   double contact_margin = 0.9;
   std::int64_t max_evaluations = 200000000;  // pair evaluations per query; beyond: iteration_limit
-  // Bytes a triangle of the moving model the method may hold, hierarchy included (0: no
-  // limit; 120 as RSS-CA's fronts). The waiting pairs get what the hierarchy leaves; when
-  // they fill it the search starts again from the root pair at the earliest waiting time
-  // (ccd/README.md, "Memory"): a cap against runaway heaps, not a setting to run at.
-  double memory_budget = 120.0;
-  // Bytes of room the waiting pairs always have, whatever the budget leaves (0: none). A
-  // model of a few thousand triangles or fewer has a budget the hierarchy nearly fills
-  // (a 12-triangle cube's is less than its hierarchy): the cap would buy only restarts,
-  // for memory too small to matter.
+  // Bytes a triangle of the moving model the method may hold, hierarchy included (0, the
+  // default: no cap). The waiting pairs get what the hierarchy leaves, and never less than
+  // memory_floor bytes; when they fill it the search starts again from the root pair at
+  // the earliest waiting time (ccd/README.md, "Memory"). Off by default: where a query
+  // needs more than the cap, restarts cost many times the query and save little memory.
+  double memory_budget = 0.0;
+  // With a budget: a model of a few thousand triangles or fewer has a budget its hierarchy
+  // nearly fills (a 12-triangle box's is less than its hierarchy), so the cap would buy
+  // only restarts, for memory too small to matter.
   double memory_floor = 65536.0;
   // The hierarchy: split by the area heuristic (bvh.h), which leaves fewer pairs to
   // evaluate than PQP's rule (longest_axis, RSS-CA's) on every public model.
