@@ -22,7 +22,8 @@ void PlacedNode::place_axes() {
   has_axes_ = true;
 }
 
-NodePairBound node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, double cutoff, bool exact) {
+NodePairBound node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, double cutoff, bool exact,
+                              bool long_axes) {
   const Vec3& ca = a.center();
   const double ra = a.sphere_radius(), rb = b.sphere_radius();
   const Vec3 between = b.center() - ca;
@@ -62,7 +63,29 @@ NodePairBound node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, 
     const double gap = std::abs(along[i]) - reach_a[i] - reach_b[i];
     if (gap > best_gap) best_gap = gap, best = i;
   }
-  const bool a_reaches_farther = reach_a[best] >= reach_b[best];
+  bool a_reaches_farther = reach_a[best] >= reach_b[best];
+  if (long_axes && best_gap <= cutoff) {
+    // The seventh axis, n = a0 x b0 / |a0 x b0|: along it each rectangle's long side has no
+    // extent, so each volume reaches its half width |e1 . n| plus its radius. Two long thin
+    // volumes that cross (slivers, shafts) are apart along their common perpendicular, where
+    // the six axes, each tilted towards a long side, see them overlap. (Parallel long axes:
+    // no such axis.)
+    const double nx = a0.y() * b0.z() - a0.z() * b0.y(), ny = a0.z() * b0.x() - a0.x() * b0.z(),
+                 nz = a0.x() * b0.y() - a0.y() * b0.x();
+    const double length2 = nx * nx + ny * ny + nz * nz;
+    if (length2 > 1e-12) {
+      const double inverse = 1.0 / std::sqrt(length2);
+      const Vec3 n(nx * inverse, ny * inverse, nz * inverse);
+      const double along_n = n.dot(between);
+      const double reach_a_n = ha1 * std::abs(a1.dot(n)) + radius_a, reach_b_n = hb1 * std::abs(b1.dot(n)) + radius_b;
+      const double gap = std::abs(along_n) - reach_a_n - reach_b_n;
+      if (gap > best_gap) {
+        best_gap = gap;
+        a_reaches_farther = reach_a_n >= reach_b_n;
+        if (gap > 0.0 && (!exact || gap > cutoff)) return {{gap, along_n > 0.0 ? n : Vec3(-n)}, a_reaches_farther};
+      }
+    }
+  }
   if (!exact || best_gap > cutoff) {
     if (best_gap <= 0.0) return {{0.0, Vec3::Zero()}, a_reaches_farther};  // overlapping slabs: no bound, no direction
     const Vec3* axis[6] = {&a2, &b2, &a0, &b0, &a1, &b1};

@@ -56,9 +56,11 @@ struct NodePairBound {
 
 // Node `a` of the moving model against node `b` of the fixed one, both placed at one pose
 // `a_to_b`: the distance of their bounding spheres, then the best gap along the six
-// rectangle axes; the exact RSS distance, the dearest, only when `exact` asks for it and
-// the cheap bounds do not already exceed `cutoff`.
-NodePairBound node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, double cutoff, bool exact);
+// rectangle axes, then, with `long_axes` and when those do not exceed `cutoff`, along the
+// cross product of the two rectangles' long axes; the exact RSS distance, the dearest,
+// only when `exact` asks for it and the cheap bounds do not already exceed `cutoff`.
+NodePairBound node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, double cutoff, bool exact,
+                              bool long_axes = false);
 
 // The slab alone, for two nodes placed for this pair alone.
 inline SlabBound node_pair_bound(const RssNode& na, const RssNode& nb, const Pose& a_to_b, double cutoff,

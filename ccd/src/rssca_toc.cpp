@@ -17,6 +17,7 @@ RssCaTocOptions rssca_toc_options(const MethodSettings& settings) {
     if (key == "stage1") o.sphere_stage = setting_switch(m, key, value);
     else if (key == "directional") o.directional = setting_switch(m, key, value);
     else if (key == "center_bound") o.center_bound = setting_switch(m, key, value);
+    else if (key == "long_axes") o.long_axes = setting_switch(m, key, value);
     else if (key == "exact_rss") o.exact_rss = setting_switch(m, key, value);
     else if (key == "plane_bound") o.plane_bound = setting_switch(m, key, value);
     else if (key == "leaf_vertices") o.leaf_vertices = setting_switch(m, key, value);

@@ -209,7 +209,7 @@ class TocSearch {
     PlacedNode& nb = placed_[static_cast<std::size_t>(pb)];
     Evaluated e{ia, ib, pa, pb, 0, false, {}, na.center(), na.sphere_radius(), na.node().radius_bound,
                 std::max(threshold_, options_.split_ratio * (na.sphere_radius() + nb.sphere_radius()))};
-    const NodePairBound bound = node_pair_bound(na, nb, pose_, e.split_distance, options_.exact_rss);
+    const NodePairBound bound = node_pair_bound(na, nb, pose_, e.split_distance, options_.exact_rss, options_.long_axes);
     e.bound = bound.slab;
     e.split_a = options_.split_by_reach ? bound.a_reaches_farther : split_size(na.node()) >= split_size(nb.node());
     if (options_.leaf_vertices && !(e.bound.distance > e.split_distance)) {

@@ -538,6 +538,70 @@ TEST(DistanceQuery, EmptyStartFrontAndSameTreeBothSides) {
   expect_exact_distance(a, a, apart, r, all_pairs(a, a, apart));
 }
 
+// A cylinder's side as CAD exporters write it: one band of `slices` quads, each two
+// triangles as long as the cylinder.
+Mesh sliver_cylinder(double radius, double length, int slices) {
+  Mesh m;
+  for (int end = 0; end < 2; ++end)
+    for (int i = 0; i < slices; ++i) {
+      const double angle = 2.0 * M_PI * i / slices;
+      m.vertices.emplace_back(radius * std::cos(angle), radius * std::sin(angle), end * length);
+    }
+  for (int i = 0; i < slices; ++i) {
+    const int j = (i + 1) % slices;
+    m.triangles.push_back({i, j, slices + j});
+    m.triangles.push_back({i, slices + j, slices + i});
+  }
+  return m;
+}
+
+TEST(NodePairBound, LongAxesAreASlabBelowTheExactDistance) {
+  // The cross product of two volumes' long axes as a seventh separating axis: never above
+  // the exact distance of the two nodes' triangles, a true slab (every vertex of the moving
+  // node on its near side, every vertex of the fixed node beyond it), and, between the
+  // slivers of two crossing cylinders, often wider than the six rectangle axes.
+  const Mesh m = sliver_cylinder(5.0, 100.0, 60);
+  const RssBvh a(m), b(m);
+  const TreeWalk wa = walk(a), wb = walk(b);
+  std::mt19937 rng(505);
+  auto any_node = [&](const RssBvh& bvh) {
+    return std::uniform_int_distribution<std::int32_t>(0, static_cast<std::int32_t>(bvh.nodes().size()) - 1)(rng);
+  };
+  int separated = 0, wider = 0;
+  for (int i = 0; i < 3000; ++i) {
+    SCOPED_TRACE("case " + std::to_string(i));
+    // The moving cylinder turned at random about its middle, which lies just over two radii
+    // beside the fixed one's.
+    Pose pose = random_pose(rng, 1.0);
+    pose.translation = Vec3(10.5, 0.0, 50.0) + random_vector(rng, 1.0) - pose.rotation * Vec3(0.0, 0.0, 50.0);
+    const std::int32_t ia = any_node(a), ib = any_node(b);
+    ccd::PlacedNode pa(a.node(ia), &pose), pb(b.node(ib), nullptr);
+    const ccd::SlabBound six = ccd::node_pair_bound(pa, pb, pose, INFINITY, false, false).slab;
+    const ccd::SlabBound bound = ccd::node_pair_bound(pa, pb, pose, INFINITY, false, true).slab;
+    ASSERT_GE(bound.distance, six.distance);
+    double exact = INFINITY, max_a = -INFINITY, min_b = INFINITY;
+    for (std::int32_t sa : wa.slots[ia]) {
+      const Triangle ta = ccd::slot_triangle_at(a, sa, pose);
+      for (const Vec3& v : ta.v) max_a = std::max(max_a, bound.normal.dot(v));
+      for (std::int32_t sb : wb.slots[ib])
+        exact = std::min(exact, ccd::triangle_distance(ta, ccd::slot_triangle_of(b, sb)).distance);
+    }
+    for (std::int32_t sb : wb.slots[ib])
+      for (const Vec3& v : ccd::slot_triangle_of(b, sb).v) min_b = std::min(min_b, bound.normal.dot(v));
+    ASSERT_LE(bound.distance, exact + 1e-9);
+    if (bound.distance <= 0.0) {
+      EXPECT_EQ(bound.normal.norm(), 0.0);
+      continue;
+    }
+    ++separated;
+    wider += bound.distance > six.distance + 1e-9;
+    EXPECT_NEAR(bound.normal.norm(), 1.0, 1e-9);
+    EXPECT_GE(min_b - max_a, bound.distance - 1e-9);
+  }
+  EXPECT_GT(separated, 1000);
+  EXPECT_GT(wider, 1000) << "the seventh axis never separated more than the six";
+}
+
 // ---------------------------------------------------------------- RSS-CA-ToC's leaf bound
 
 TEST(LeafVertexBound, IsASlabBelowTheExactDistance) {

@@ -442,6 +442,9 @@ std::vector<MethodUnderTest> technique_variants() {
   t.leaf_vertices = false;
   v.push_back(rssca_toc_with("toc_no_leaf_vertices", t));
   t = {};
+  t.long_axes = false;
+  v.push_back(rssca_toc_with("toc_no_long_axes", t));
+  t = {};
   t.split_by_reach = false;
   v.push_back(rssca_toc_with("toc_no_split_by_reach", t));
   t = {};
@@ -814,6 +817,7 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
   const RssCaTocOptions o = ccd::rssca_toc_options({{"stage1", "off"},
                                                     {"directional", "0"},
                                                     {"center_bound", "false"},
+                                                    {"long_axes", "off"},
                                                     {"exact_rss", "on"},
                                                     {"plane_bound", "off"},
                                                     {"leaf_vertices", "off"},
@@ -829,6 +833,7 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
   EXPECT_FALSE(o.sphere_stage);
   EXPECT_FALSE(o.directional);
   EXPECT_FALSE(o.center_bound);
+  EXPECT_FALSE(o.long_axes);
   EXPECT_TRUE(o.exact_rss);
   EXPECT_FALSE(o.plane_bound);
   EXPECT_FALSE(o.leaf_vertices);

@@ -28,6 +28,7 @@ struct RssCaTocOptions {
   bool sphere_stage = true;    // the search starts when the bounding spheres come within reach (thesis 3.3)
   bool directional = true;     // eq. 3.4 for every pair; off: eq. 3.5 with the pair's own radius
   bool center_bound = true;    // also the bound about the moving side's own centre (motion_bound.h)
+  bool long_axes = true;       // a close node pair: also the cross product of the two long axes
   bool exact_rss = false;      // the exact RSS distance where the cheap bounds would split a pair
   bool plane_bound = true;     // a close triangle pair's planes as separating axes before its exact distance
   bool leaf_vertices = true;   // a close pair with a leaf: the leaf's vertices along the other node's normal
@@ -59,7 +60,7 @@ struct RssCaTocOptions {
   BvhOptions bvh{2, BvhOptions::Split::area_heuristic};
 };
 
-// Reads "key=value" settings (stage1, directional, center_bound, exact_rss, plane_bound, leaf_vertices,
+// Reads "key=value" settings (stage1, directional, center_bound, long_axes, exact_rss, plane_bound, leaf_vertices,
 // split_by_reach, step_aging, split_ratio, contact_margin, max_evaluations, memory_budget,
 // memory_floor, leaf_size, hierarchy_split); throws std::invalid_argument naming an unknown key or a bad value.
 RssCaTocOptions rssca_toc_options(const MethodSettings& settings);
