@@ -538,6 +538,31 @@ TEST(DistanceQuery, EmptyStartFrontAndSameTreeBothSides) {
   expect_exact_distance(a, a, apart, r, all_pairs(a, a, apart));
 }
 
+// Checks that `bound` is a slab between the triangles below node ia of `a` (placed by
+// `pose`) and below node ib of `b`: every vertex of a's side on its near side, every vertex
+// of b's beyond it, never wider than their exact distance (distance <= 0: no normal). True
+// when it separates them.
+bool expect_slab_below_exact(const ccd::SlabBound& bound, const RssBvh& a, const TreeWalk& wa, std::int32_t ia,
+                             const Pose& pose, const RssBvh& b, const TreeWalk& wb, std::int32_t ib) {
+  double exact = INFINITY, max_a = -INFINITY, min_b = INFINITY;
+  for (std::int32_t sa : wa.slots[ia]) {
+    const Triangle ta = ccd::slot_triangle_at(a, sa, pose);
+    for (const Vec3& v : ta.v) max_a = std::max(max_a, bound.normal.dot(v));
+    for (std::int32_t sb : wb.slots[ib])
+      exact = std::min(exact, ccd::triangle_distance(ta, ccd::slot_triangle_of(b, sb)).distance);
+  }
+  for (std::int32_t sb : wb.slots[ib])
+    for (const Vec3& v : ccd::slot_triangle_of(b, sb).v) min_b = std::min(min_b, bound.normal.dot(v));
+  EXPECT_LE(bound.distance, exact + 1e-9);
+  if (bound.distance <= 0.0) {
+    EXPECT_EQ(bound.normal.norm(), 0.0);
+    return false;
+  }
+  EXPECT_NEAR(bound.normal.norm(), 1.0, 1e-9);
+  EXPECT_GE(min_b - max_a, bound.distance - 1e-9);
+  return true;
+}
+
 // A cylinder's side as CAD exporters write it: one band of `slices` quads, each two
 // triangles as long as the cylinder.
 Mesh sliver_cylinder(double radius, double length, int slices) {
@@ -579,24 +604,9 @@ TEST(NodePairBound, LongAxesAreASlabBelowTheExactDistance) {
     const ccd::SlabBound six = ccd::node_pair_bound(pa, pb, pose, INFINITY, false, false).slab;
     const ccd::SlabBound bound = ccd::node_pair_bound(pa, pb, pose, INFINITY, false, true).slab;
     ASSERT_GE(bound.distance, six.distance);
-    double exact = INFINITY, max_a = -INFINITY, min_b = INFINITY;
-    for (std::int32_t sa : wa.slots[ia]) {
-      const Triangle ta = ccd::slot_triangle_at(a, sa, pose);
-      for (const Vec3& v : ta.v) max_a = std::max(max_a, bound.normal.dot(v));
-      for (std::int32_t sb : wb.slots[ib])
-        exact = std::min(exact, ccd::triangle_distance(ta, ccd::slot_triangle_of(b, sb)).distance);
-    }
-    for (std::int32_t sb : wb.slots[ib])
-      for (const Vec3& v : ccd::slot_triangle_of(b, sb).v) min_b = std::min(min_b, bound.normal.dot(v));
-    ASSERT_LE(bound.distance, exact + 1e-9);
-    if (bound.distance <= 0.0) {
-      EXPECT_EQ(bound.normal.norm(), 0.0);
-      continue;
-    }
+    if (!expect_slab_below_exact(bound, a, wa, ia, pose, b, wb, ib)) continue;
     ++separated;
     wider += bound.distance > six.distance + 1e-9;
-    EXPECT_NEAR(bound.normal.norm(), 1.0, 1e-9);
-    EXPECT_GE(min_b - max_a, bound.distance - 1e-9);
   }
   EXPECT_GT(separated, 1000);
   EXPECT_GT(wider, 1000) << "the seventh axis never separated more than the six";
@@ -634,23 +644,7 @@ TEST(LeafVertexBound, IsASlabBelowTheExactDistance) {
     ccd::PlacedNode pa(a.node(ia), &pose), pb(b.node(ib), nullptr);
     const ccd::SlabBound bound = leaf_moves ? ccd::leaf_vertex_bound(a, a.node(ia), &pose, pb)
                                             : ccd::leaf_vertex_bound(b, b.node(ib), nullptr, pa);
-    double exact = INFINITY, max_a = -INFINITY, min_b = INFINITY;
-    for (std::int32_t sa : wa.slots[ia]) {
-      const Triangle ta = ccd::slot_triangle_at(a, sa, pose);
-      for (const Vec3& v : ta.v) max_a = std::max(max_a, bound.normal.dot(v));
-      for (std::int32_t sb : wb.slots[ib])
-        exact = std::min(exact, ccd::triangle_distance(ta, ccd::slot_triangle_of(b, sb)).distance);
-    }
-    for (std::int32_t sb : wb.slots[ib])
-      for (const Vec3& v : ccd::slot_triangle_of(b, sb).v) min_b = std::min(min_b, bound.normal.dot(v));
-    ASSERT_LE(bound.distance, exact + 1e-9);
-    if (bound.distance <= 0.0) {
-      EXPECT_EQ(bound.normal.norm(), 0.0);
-      continue;
-    }
-    ++separated;
-    EXPECT_NEAR(bound.normal.norm(), 1.0, 1e-9);
-    EXPECT_GE(min_b - max_a, bound.distance - 1e-9);
+    separated += expect_slab_below_exact(bound, a, wa, ia, pose, b, wb, ib);
   }
   EXPECT_GT(separated, 300);
 }
