@@ -467,8 +467,8 @@ std::vector<MethodUnderTest> technique_variants() {
   t.contact_margin = 0.5;
   v.push_back(rssca_toc_with("toc_contact_margin_half", t));
   t = {};
-  t.contact_margin = 0.99;
-  v.push_back(rssca_toc_with("toc_contact_margin_0_99", t));
+  t.contact_margin = 0.9;
+  v.push_back(rssca_toc_with("toc_contact_margin_0_9", t));
   t = {};
   t.bvh.max_leaf_triangles = 1;
   v.push_back(rssca_toc_with("toc_leaf_size_1", t));

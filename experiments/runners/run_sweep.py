@@ -85,7 +85,7 @@ SWEEPS = {
         ("split_ratio=0.03", ["split_ratio=0.03"]),
         ("split_ratio=0.1", ["split_ratio=0.1"]),
         ("contact_margin=0.5", ["contact_margin=0.5"]),
-        ("contact_margin=0.99", ["contact_margin=0.99"]),
+        ("contact_margin=0.9", ["contact_margin=0.9"]),
         ("leaf_size=4", ["leaf_size=4"]),
         ("hierarchy_split=longest_axis", ["hierarchy_split=longest_axis"]),
         ("all_off", ["stage1=off", "directional=off", "center_bound=off", "long_axes=off", "plane_bound=off",

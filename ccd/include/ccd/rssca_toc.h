@@ -42,8 +42,9 @@ struct RssCaTocOptions {
   double split_ratio = 0.01;
   // Steps keep every pair contact_margin * threshold apart, so the models never touch
   // before the reported time and a motion whose distance reaches that clearance is never
-  // stepped over (ccd/README.md).
-  double contact_margin = 0.9;
+  // stepped over (ccd/README.md). Closer to 1 than RSS-CA's 0.9: each pair steps on its
+  // own clock, so the smaller room near the threshold costs only the closest pairs' steps.
+  double contact_margin = 0.99;
   std::int64_t max_evaluations = 200000000;  // pair evaluations per query; beyond: iteration_limit
   // Bytes a triangle of the moving model the method may hold, hierarchy included (0, the
   // default: no cap). The waiting pairs get what the hierarchy leaves, and never less than
