@@ -14,8 +14,10 @@ median in every shoot cell, and in the drop at most 10 x the median of the steps
 contact; at most 100 bytes a triangle; on shoot-1, torus knot average at most 0.4 ms and golf
 ball 0.2 ms (on shoot-1's distribution: also on its other seeds, `shoot-1-seedN`, which `make
 seed-check` draws). For `rssca`: every answer correct, at most 120 bytes a triangle. A target whose
-methods did not run (or do not apply) is listed as skipped. Exit status 0 (a missed target is
-a result, not an error); 2 when a file is missing or malformed. Standard library only.
+methods did not run (or do not apply) is listed as skipped. The spike target also names the
+worst frame and, when the rows count them, its evaluations against the median's (work, not
+time). Exit status 0 (a missed target is a result, not an error); 2 when a file is missing or
+malformed. Standard library only.
 """
 import argparse
 import csv
@@ -45,6 +47,10 @@ class Cell:
     def __init__(self, rows):
         self.rows = [r for r in rows if r["frame"] != "-1"]  # a status row: the method did not run
         self.times_ms = [float(r["time_us"]) / 1000 for r in self.rows]
+        # Volume and triangle tests a frame, when the rows have them: they do not move with the
+        # machine's speed, so they tell a slow frame's work from a slow moment of the machine.
+        counted = self.rows and all(r.get("bv_tests") and r.get("tri_tests") for r in self.rows)
+        self.evaluations = [int(r["bv_tests"]) + int(r["tri_tests"]) for r in self.rows] if counted else None
 
     def ran(self):
         return bool(self.rows)
@@ -97,12 +103,20 @@ def no_spikes(key, cells, memory):
     if c is None or not c.ran():
         return None
     if key[0] == "drop":
-        median, of = c.contact_median(), "median of contact steps"
+        median, of, of_work = c.contact_median(), "median of contact steps", "the contact steps' median"
+        among = [k for k, r in enumerate(c.rows) if r["collide"] == "1"]
     else:
-        median, of = statistics.median(c.times_ms), "median"
+        median, of, of_work = statistics.median(c.times_ms), "median", "the median's"
+        among = range(len(c.rows))
     if not median:
         return None
-    return f"worst {c.worst():.3f} ms, {of} {median:.3f} ms", f"worst <= 10 x {of}", c.worst() <= 10 * median
+    worst = max(range(len(c.rows)), key=lambda k: c.times_ms[k])
+    work = ""
+    if c.evaluations is not None:
+        usual = statistics.median(c.evaluations[k] for k in among)
+        work = (f" (frame {c.rows[worst]['frame']}: {c.evaluations[worst]:,} evaluations, "
+                f"{c.evaluations[worst] / max(usual, 1):.1f} x {of_work})")
+    return f"worst {c.worst():.3f} ms{work}, {of} {median:.3f} ms", f"worst <= 10 x {of}", c.worst() <= 10 * median
 
 
 def of_distribution(frame_set, public_set):

@@ -66,6 +66,22 @@ def test_goals_of_the_improved_method(tmp_path):
     assert "| rssca-toc | average <= 0.2 x fcl-oriented | shoot | shoot-3 | golf.obj | 0.01 / 1 ms = 0.01 |" in text
 
 
+def test_a_spike_is_shown_with_its_frame_and_its_work(tmp_path):
+    """The worst frame's evaluations beside the median's: 1,000 against 115 is work, 115 against 115
+    would be the machine."""
+    columns = ROW_COLUMNS + ["bv_tests", "tri_tests"]
+    rows = frames("rssca-toc", [100, 100, 100, 5000])
+    for r, tests in zip(rows, [90, 100, 110, 990]):
+        r.update(bv_tests=tests, tri_tests=10)
+    os.makedirs(tmp_path, exist_ok=True)
+    write_csv(os.path.join(tmp_path, "shoot.csv"), columns, rows)
+    write_csv(os.path.join(tmp_path, "models.csv"), MODEL_COLUMNS, [model_row("rssca-toc", 90)])
+    done = run(os.path.join(CHECKS, "check_goals.py"), tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert ("| rssca-toc | no spikes | shoot | shoot-1 | golf.obj | worst 5.000 ms (frame 3: 1,000 evaluations, "
+            "8.7 x the median's), median 0.100 ms | worst <= 10 x median | MISSED |") in done.stdout
+
+
 def test_the_shoot_1_targets_hold_on_its_other_seeds_only(tmp_path):
     """shoot-1 drawn again with seed 7 is shoot-1's distribution, by the name seed_frames.py gives
     it; shoot-11 is another set."""
