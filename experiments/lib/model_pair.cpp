@@ -1,9 +1,17 @@
 #include "model_pair.h"
 
+#include <iostream>
+
 namespace experiments {
 
 ccd::Mesh load_model(const std::string& path, bool normalize) {
   ccd::Mesh mesh = ccd::load_mesh(path);
+  // Kept, as the file gives them (the car has three): every method and the reference treat
+  // such a triangle as the segment or point it spans. Said once, so a user knows.
+  if (const std::size_t degenerate = mesh.degenerate_triangle_count(); degenerate > 0)
+    std::cerr << path << ": " << degenerate << " of " << mesh.triangle_count()
+              << " triangles have no area (collinear or coincident vertices); kept, each as the segment "
+                 "or point it spans\n";
   if (normalize) ccd::normalize_mesh(mesh);
   return mesh;
 }

@@ -7,7 +7,8 @@
 
 namespace experiments {
 
-// load_mesh, then scenario.md's normalisation unless `normalize` is false.
+// load_mesh, then scenario.md's normalisation unless `normalize` is false. Triangles without
+// area are kept and counted on standard error.
 ccd::Mesh load_model(const std::string& path, bool normalize);
 
 // The moving and the fixed model; the fixed one is the moving one (the same object, so a
