@@ -68,9 +68,10 @@ export FAST_CACHE_DIR ?= $(RESULTS_DIR)/cache/fast
 PROVENANCE = mkdir -p $(RESULTS_DIR)/provenance && $(PYTHON) experiments/runners/machine_info.py \
   $(RESULTS_DIR)/provenance/$@.json --build-dir $(BUILD_DIR) --command "make $@$(if $(QUICK), QUICK=$(QUICK))" \
   --outputs $(RESULTS_DIR) --outputs $(PAPER_DIR)/numbers.tex --outputs $(PAPER_DIR)/paper.pdf
-# A fresh run into folder $(1): its references and cell parts removed, then the machine and
-# the command $(2) recorded in $(1)/machine.json ($(3): further paths the run writes).
-START_RUN = rm -rf $(1)/reference $(1)/parts && mkdir -p $(1) && \
+# A fresh run into folder $(1): its references, cell parts and the provenance records of
+# earlier runs removed (each step writes its own again), then the machine and the command
+# $(2) recorded in $(1)/machine.json ($(3): further paths the run writes).
+START_RUN = rm -rf $(1)/reference $(1)/parts $(1)/provenance && mkdir -p $(1) && \
   $(PYTHON) experiments/runners/machine_info.py $(1)/machine.json --build-dir $(BUILD_DIR) --outputs $(1) $(3) \
   --command "$(2)"
 # A step of `make reproduce`, with the time it took.
