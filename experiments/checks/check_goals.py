@@ -58,14 +58,22 @@ class Cell:
     def average(self):
         return statistics.fmean(self.times_ms)
 
+    def worst_frame(self):
+        """Index of the slowest frame in `rows`."""
+        return max(range(len(self.rows)), key=lambda k: self.times_ms[k])
+
     def worst(self):
-        return max(self.times_ms)
+        return self.times_ms[self.worst_frame()]
 
     def not_correct(self):
         return sum(r["verdict"] != "correct" for r in self.rows)
 
+    def contact_frames(self):
+        """Indices in `rows` of the frames that end in contact."""
+        return [k for k, r in enumerate(self.rows) if r["collide"] == "1"]
+
     def contact_median(self):
-        contact = [t for t, r in zip(self.times_ms, self.rows) if r["collide"] == "1"]
+        contact = [self.times_ms[k] for k in self.contact_frames()]
         return statistics.median(contact) if contact else None
 
 
@@ -104,13 +112,13 @@ def no_spikes(key, cells, memory):
         return None
     if key[0] == "drop":
         median, of, of_work = c.contact_median(), "median of contact steps", "the contact steps' median"
-        among = [k for k, r in enumerate(c.rows) if r["collide"] == "1"]
+        among = c.contact_frames()
     else:
         median, of, of_work = statistics.median(c.times_ms), "median", "the median's"
         among = range(len(c.rows))
     if not median:
         return None
-    worst = max(range(len(c.rows)), key=lambda k: c.times_ms[k])
+    worst = c.worst_frame()
     work = ""
     if c.evaluations is not None:
         usual = statistics.median(c.evaluations[k] for k in among)

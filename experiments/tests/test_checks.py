@@ -34,9 +34,9 @@ def run(script, *args):
     return subprocess.run([sys.executable, script, *map(str, args)], capture_output=True, text=True)
 
 
-def results(folder, rows, models):
+def results(folder, rows, models, columns=ROW_COLUMNS):
     os.makedirs(folder, exist_ok=True)
-    write_csv(os.path.join(folder, "shoot.csv"), ROW_COLUMNS, rows)
+    write_csv(os.path.join(folder, "shoot.csv"), columns, rows)
     write_csv(os.path.join(folder, "models.csv"), MODEL_COLUMNS, models)
     return folder
 
@@ -69,14 +69,11 @@ def test_goals_of_the_improved_method(tmp_path):
 def test_a_spike_is_shown_with_its_frame_and_its_work(tmp_path):
     """The worst frame's evaluations beside the median's: 1,000 against 115 is work, 115 against 115
     would be the machine."""
-    columns = ROW_COLUMNS + ["bv_tests", "tri_tests"]
     rows = frames("rssca-toc", [100, 100, 100, 5000])
     for r, tests in zip(rows, [90, 100, 110, 990]):
         r.update(bv_tests=tests, tri_tests=10)
-    os.makedirs(tmp_path, exist_ok=True)
-    write_csv(os.path.join(tmp_path, "shoot.csv"), columns, rows)
-    write_csv(os.path.join(tmp_path, "models.csv"), MODEL_COLUMNS, [model_row("rssca-toc", 90)])
-    done = run(os.path.join(CHECKS, "check_goals.py"), tmp_path)
+    folder = results(tmp_path, rows, [model_row("rssca-toc", 90)], ROW_COLUMNS + ["bv_tests", "tri_tests"])
+    done = run(os.path.join(CHECKS, "check_goals.py"), folder)
     assert done.returncode == 0, done.stderr
     assert ("| rssca-toc | no spikes | shoot | shoot-1 | golf.obj | worst 5.000 ms (frame 3: 1,000 evaluations, "
             "8.7 x the median's), median 0.100 ms | worst <= 10 x median | MISSED |") in done.stdout
