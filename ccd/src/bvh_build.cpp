@@ -154,13 +154,16 @@ class Builder {
     node.length[1] = round_up(fitted.length[1]);
     node.radius = 0.0f;
     const Rss stored = node.rss();
-    double radius = 0.0, radius_bound = 0.0;
+    double radius = 0.0, radius_bound = 0.0, nearest = INFINITY;
     for (const Vec3& p : points) {
       radius = std::max(radius, rectangle_point_distance(stored, p));
-      radius_bound = std::max(radius_bound, p.norm());
+      const double from_origin = p.norm();
+      radius_bound = std::max(radius_bound, from_origin);
+      nearest = std::min(nearest, from_origin);
     }
     node.radius = round_up(radius);
     node.radius_bound = round_up(radius_bound);
+    node.set_hugs_origin_ball(radius_bound - nearest <= RssNode::kThinShell * node.sphere_radius());
   }
 
   const Mesh& mesh_;
@@ -178,7 +181,7 @@ class Builder {
 void RssNode::set_children(std::int32_t first, std::int32_t count) {
   if (first < 0 || first > kMaxFirst || count < 0 || count > kMaxCount)
     throw std::length_error("RssNode: child or slot index beyond the node format");
-  packed_ = static_cast<std::uint32_t>(first) | (static_cast<std::uint32_t>(count) << kFirstBits);
+  packed_ = (packed_ & kHugsBit) | static_cast<std::uint32_t>(first) | (static_cast<std::uint32_t>(count) << kFirstBits);
 }
 
 Rss RssNode::rss() const {

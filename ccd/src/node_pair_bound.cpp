@@ -22,8 +22,37 @@ void PlacedNode::place_axes() {
   has_axes_ = true;
 }
 
+double PlacedNode::origin_reach(const Vec3& origin, const Vec3& u) {
+  if (has_origin_reach_) return origin_reach_;
+  has_origin_reach_ = true;
+  if (!node_->hugs_origin_ball()) return origin_reach_ = NAN;
+  // The node lies in the ball |x - origin| <= rho (rho = radius_bound holds its vertices, so
+  // its triangles) and in its volume's box: |e_i.(x - c)| <= h_i + r, |n.(x - c)| <= r. Along
+  // u the ball reaches rho; where its farthest point lies beyond a face's plane m.(x - origin)
+  // = delta, the ball cut by that face reaches only as far as the disk the plane cuts from it
+  // (centre origin + delta m, radius sqrt(rho^2 - delta^2)): delta m.u + that radius times
+  // |u - (m.u) m|. The least of these and the volume's own reach bounds the node's.
+  const Mat3& e = axes();
+  const double rho = node_->radius_bound, r = node_->radius;
+  const double half_length[2] = {0.5 * node_->length[0], 0.5 * node_->length[1]};
+  const double half_box[3] = {half_length[0] + r, half_length[1] + r, r};
+  const Vec3 from_origin = center_ - origin;
+  const double along[3] = {e.col(0).dot(u), e.col(1).dot(u), e.col(2).dot(u)};
+  double reach = std::min(rho, u.dot(from_origin) + half_length[0] * std::abs(along[0]) +
+                                   half_length[1] * std::abs(along[1]) + r);
+  for (int i = 0; i < 3; ++i) {
+    const double offset = e.col(i).dot(from_origin);
+    for (const double side : {1.0, -1.0}) {  // the faces m = e_i and m = -e_i
+      const double m_u = side * along[i], delta = side * offset + half_box[i];
+      if (rho * m_u > delta && delta >= -rho)  // (delta < -rho only by rounding: no cut)
+        reach = std::min(reach, delta * m_u + std::sqrt(std::max(0.0, (rho * rho - delta * delta) * (1.0 - m_u * m_u))));
+    }
+  }
+  return origin_reach_ = reach;
+}
+
 NodePairBound node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, double cutoff, bool exact,
-                              bool long_axes) {
+                              bool long_axes, const OriginLine* origin_line) {
   const Vec3& ca = a.center();
   const double ra = a.sphere_radius(), rb = b.sphere_radius();
   const Vec3 between = b.center() - ca;
@@ -84,6 +113,23 @@ NodePairBound node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, 
         a_reaches_farther = reach_a_n >= reach_b_n;
         if (gap > 0.0 && (!exact || gap > cutoff)) return {{gap, along_n > 0.0 ? n : Vec3(-n)}, a_reaches_farther};
       }
+    }
+  }
+  if (origin_line != nullptr && best_gap <= cutoff && (na.hugs_origin_ball() || nb.hugs_origin_ball())) {
+    // The line through the two models' origins: two round models come close about it, and
+    // there each node reaches no farther than its origin ball cut by its box (a node that
+    // does not hug its ball: the ball alone, radius_bound). Of two curved caps, the flat
+    // volumes overlap where the balls' cuts leave a gap.
+    const Vec3& u = origin_line->direction;
+    double reach_a_o = a.origin_reach(a_to_b.translation, u), reach_b_o = b.origin_reach(Vec3::Zero(), -u);
+    if (std::isnan(reach_a_o)) reach_a_o = na.radius_bound;
+    if (std::isnan(reach_b_o)) reach_b_o = nb.radius_bound;
+    const double gap = origin_line->length - reach_a_o - reach_b_o;
+    if (gap > best_gap) {
+      best_gap = gap;
+      // Which reaches farther past its own centre.
+      a_reaches_farther = reach_a_o - u.dot(a.center() - a_to_b.translation) >= reach_b_o + u.dot(b.center());
+      if (gap > 0.0 && (!exact || gap > cutoff)) return {{gap, u}, a_reaches_farther};
     }
   }
   if (!exact || best_gap > cutoff) {

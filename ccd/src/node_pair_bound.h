@@ -30,6 +30,11 @@ class PlacedNode {
     if (!has_axes_) place_axes();
     return axes_;
   }
+  // How far the node reaches along unit axis u from its model origin (placed at `origin`),
+  // by the ball of radius radius_bound about that origin cut by its volume's box (ccd/README.md,
+  // "The origin line"); NaN when the node does not hug the ball (RssNode::hugs_origin_ball).
+  // Computed once: a node is placed for one time, whose origin line is the same for every pair.
+  double origin_reach(const Vec3& origin, const Vec3& u);
 
  private:
   void place_axes();
@@ -38,7 +43,16 @@ class PlacedNode {
   Vec3 center_;
   double sphere_radius_;
   bool has_axes_ = false;
+  bool has_origin_reach_ = false;
+  double origin_reach_;
   Mat3 axes_;
+};
+
+// The line through the two models' origins at one time, from the moving one's towards the
+// fixed one's: unit direction and the origins' distance.
+struct OriginLine {
+  Vec3 direction;
+  double length;
 };
 
 // PQP's measure of which of a pair's two volumes to split, the larger: its rectangle's
@@ -56,11 +70,12 @@ struct NodePairBound {
 
 // Node `a` of the moving model against node `b` of the fixed one, both placed at one pose
 // `a_to_b`: the distance of their bounding spheres, then the best gap along the six
-// rectangle axes, then, with `long_axes` and when those do not exceed `cutoff`, along the
-// cross product of the two rectangles' long axes; the exact RSS distance, the dearest,
-// only when `exact` asks for it and the cheap bounds do not already exceed `cutoff`.
+// rectangle axes, then, when those do not exceed `cutoff`, along the cross product of the
+// two rectangles' long axes (with `long_axes`) and along `origin_line` (when given and a
+// node hugs its origin ball); the exact RSS distance, the dearest, only when `exact` asks
+// for it and the cheap bounds do not already exceed `cutoff`.
 NodePairBound node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, double cutoff, bool exact,
-                              bool long_axes = false);
+                              bool long_axes = false, const OriginLine* origin_line = nullptr);
 
 // The slab alone, for two nodes placed for this pair alone.
 inline SlabBound node_pair_bound(const RssNode& na, const RssNode& nb, const Pose& a_to_b, double cutoff,

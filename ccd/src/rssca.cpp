@@ -32,7 +32,7 @@ RssCaOptions rssca_options(const MethodSettings& settings) {
     else if (key == "contact_margin") o.contact_margin = setting_number("rssca", key, value, 0.0, 0.999);
     else if (key == "max_iterations") o.max_iterations = static_cast<int>(setting_number("rssca", key, value, 1.0, 1e9));
     else if (key == "front_budget") o.front_budget = setting_number("rssca", key, value, 0.0, 1e9);
-    else if (key == "leaf_size") o.bvh.max_leaf_triangles = static_cast<int>(setting_number("rssca", key, value, 1.0, 64.0));
+    else if (key == "leaf_size") o.bvh.max_leaf_triangles = static_cast<int>(setting_number("rssca", key, value, 1.0, RssNode::kMaxCount));
     else if (key == "hierarchy_split") o.bvh.split = setting_bvh_split("rssca", key, value);
     else throw std::invalid_argument("unknown rssca setting '" + key + "'");
   }

@@ -18,6 +18,7 @@ RssCaTocOptions rssca_toc_options(const MethodSettings& settings) {
     else if (key == "directional") o.directional = setting_switch(m, key, value);
     else if (key == "center_bound") o.center_bound = setting_switch(m, key, value);
     else if (key == "long_axes") o.long_axes = setting_switch(m, key, value);
+    else if (key == "origin_line") o.origin_line = setting_switch(m, key, value);
     else if (key == "exact_rss") o.exact_rss = setting_switch(m, key, value);
     else if (key == "plane_bound") o.plane_bound = setting_switch(m, key, value);
     else if (key == "leaf_vertices") o.leaf_vertices = setting_switch(m, key, value);
@@ -28,7 +29,7 @@ RssCaTocOptions rssca_toc_options(const MethodSettings& settings) {
     else if (key == "memory_budget") o.memory_budget = setting_number(m, key, value, 0.0, 1e9);
     else if (key == "memory_floor") o.memory_floor = setting_number(m, key, value, 0.0, 1e12);
     else if (key == "max_evaluations") o.max_evaluations = static_cast<std::int64_t>(setting_number(m, key, value, 1.0, 1e12));
-    else if (key == "leaf_size") o.bvh.max_leaf_triangles = static_cast<int>(setting_number(m, key, value, 1.0, 64.0));
+    else if (key == "leaf_size") o.bvh.max_leaf_triangles = static_cast<int>(setting_number(m, key, value, 1.0, RssNode::kMaxCount));
     else if (key == "hierarchy_split") o.bvh.split = setting_bvh_split(m, key, value);
     else throw std::invalid_argument("unknown rssca-toc setting '" + key + "'");
   }

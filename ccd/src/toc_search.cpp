@@ -46,6 +46,8 @@ class TocSearch {
       ++stats.iterations[2];
       now_ = next.time;
       pose_ = poses_.at(now_);
+      origin_line_.length = pose_.translation.norm();  // the fixed model's origin is its frame's
+      origin_line_.direction = origin_line_.length > 0.0 ? Vec3(-pose_.translation / origin_line_.length) : Vec3::Zero();
       // Every pair below `next` is looked at now, at next.time: the earliest of all. Depth
       // first, the nearer child first, so a contact below is reached early.
       stack_.clear();
@@ -209,7 +211,9 @@ class TocSearch {
     PlacedNode& nb = placed_[static_cast<std::size_t>(pb)];
     Evaluated e{ia, ib, pa, pb, 0, false, {}, na.center(), na.sphere_radius(), na.node().radius_bound,
                 std::max(threshold_, options_.split_ratio * (na.sphere_radius() + nb.sphere_radius()))};
-    const NodePairBound bound = node_pair_bound(na, nb, pose_, e.split_distance, options_.exact_rss, options_.long_axes);
+    const NodePairBound bound =
+        node_pair_bound(na, nb, pose_, e.split_distance, options_.exact_rss, options_.long_axes,
+                        options_.origin_line && origin_line_.length > 0.0 ? &origin_line_ : nullptr);
     e.bound = bound.slab;
     e.split_a = options_.split_by_reach ? bound.a_reaches_farther : split_size(na.node()) >= split_size(nb.node());
     if (options_.leaf_vertices && !(e.bound.distance > e.split_distance)) {
@@ -315,6 +319,7 @@ class TocSearch {
   double now_ = 0.0;
   double restarted_at_ = -1.0;
   Pose pose_;
+  OriginLine origin_line_{Vec3::Zero(), 0.0};  // at pose_
 };
 
 }  // namespace

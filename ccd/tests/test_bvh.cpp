@@ -612,6 +612,56 @@ TEST(NodePairBound, LongAxesAreASlabBelowTheExactDistance) {
   EXPECT_GT(wider, 1000) << "the seventh axis never separated more than the six";
 }
 
+TEST(NodePairBound, OriginLineIsASlabBelowTheExactDistance) {
+  // The line through the two models' origins, each node cut by its ball about its origin:
+  // never above the exact distance of the two nodes' triangles, a true slab, and, between
+  // patches of two bumpy spheres that nearly touch (as two golf balls at the bounding
+  // spheres' first contact, or a little past it), often wider than the six rectangle axes
+  // and the long axes.
+  const Mesh m = sphere_mesh(10.0, 16, 24, 0.02);
+  const RssBvh a(m), b(m);
+  const TreeWalk wa = walk(a), wb = walk(b);
+  int hugging = 0;
+  for (const ccd::RssNode& n : a.nodes()) hugging += n.hugs_origin_ball();
+  EXPECT_GT(hugging, static_cast<int>(a.nodes().size()) / 4) << "a round model's nodes should hug their origin ball";
+  std::mt19937 rng(606);
+  std::uniform_real_distribution<double> gap(-0.3, 0.2);
+  auto any_node = [&](const RssBvh& bvh) {
+    return std::uniform_int_distribution<std::int32_t>(0, static_cast<std::int32_t>(bvh.nodes().size()) - 1)(rng);
+  };
+  // A node of at most a few units whose bounding sphere comes within a unit of `near`,
+  // where the models come close.
+  auto node_near = [&](const RssBvh& bvh, const Pose& place, const Vec3& near) {
+    std::int32_t i = any_node(bvh);
+    for (int tries = 0; tries < 200; ++tries, i = any_node(bvh)) {
+      const ccd::RssNode& n = bvh.node(i);
+      if (n.sphere_radius() < 4.0 &&
+          (place.apply(Vec3(n.center[0], n.center[1], n.center[2])) - near).norm() < n.sphere_radius() + 1.0)
+        break;
+    }
+    return i;
+  };
+  int separated = 0, wider = 0;
+  for (int i = 0; i < 3000; ++i) {
+    SCOPED_TRACE("case " + std::to_string(i));
+    Pose pose = random_pose(rng, 1.0);
+    pose.translation = random_vector(rng, 1.0).normalized() * (2.0 * b.origin_sphere_radius() + gap(rng));
+    const ccd::OriginLine line{-pose.translation.normalized(), pose.translation.norm()};
+    const Vec3 contact = 0.5 * pose.translation;
+    const std::int32_t ia = node_near(a, pose, contact), ib = node_near(b, Pose(), contact);
+    ccd::PlacedNode pa(a.node(ia), &pose), pb(b.node(ib), nullptr);
+    const ccd::SlabBound without = ccd::node_pair_bound(pa, pb, pose, INFINITY, false, true).slab;
+    ccd::PlacedNode qa(a.node(ia), &pose), qb(b.node(ib), nullptr);
+    const ccd::SlabBound bound = ccd::node_pair_bound(qa, qb, pose, INFINITY, false, true, &line).slab;
+    ASSERT_GE(bound.distance, without.distance);
+    if (!expect_slab_below_exact(bound, a, wa, ia, pose, b, wb, ib)) continue;
+    ++separated;
+    wider += bound.distance > without.distance + 1e-9;
+  }
+  EXPECT_GT(separated, 300);
+  EXPECT_GT(wider, 100) << "the origin line never separated more than the other axes";
+}
+
 // ---------------------------------------------------------------- RSS-CA-ToC's leaf bound
 
 TEST(LeafVertexBound, IsASlabBelowTheExactDistance) {

@@ -445,6 +445,9 @@ std::vector<MethodUnderTest> technique_variants() {
   t.long_axes = false;
   v.push_back(rssca_toc_with("toc_no_long_axes", t));
   t = {};
+  t.origin_line = !t.origin_line;
+  v.push_back(rssca_toc_with("toc_origin_line_switched", t));
+  t = {};
   t.split_by_reach = false;
   v.push_back(rssca_toc_with("toc_no_split_by_reach", t));
   t = {};
@@ -477,7 +480,7 @@ std::vector<MethodUnderTest> technique_variants() {
   v.push_back(rssca_toc_with("toc_longest_axis_hierarchy", t));
   t = {};
   t.sphere_stage = t.directional = t.center_bound = t.exact_rss = t.plane_bound = t.step_aging = false;
-  t.leaf_vertices = t.split_by_reach = false;
+  t.leaf_vertices = t.split_by_reach = t.long_axes = t.origin_line = false;
   t.bvh.split = ccd::BvhOptions::Split::longest_axis;
   v.push_back(rssca_toc_with("toc_everything_off", t));
   return v;
@@ -818,6 +821,7 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
                                                     {"directional", "0"},
                                                     {"center_bound", "false"},
                                                     {"long_axes", "off"},
+                                                    {"origin_line", "on"},
                                                     {"exact_rss", "on"},
                                                     {"plane_bound", "off"},
                                                     {"leaf_vertices", "off"},
@@ -834,6 +838,7 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
   EXPECT_FALSE(o.directional);
   EXPECT_FALSE(o.center_bound);
   EXPECT_FALSE(o.long_axes);
+  EXPECT_TRUE(o.origin_line);
   EXPECT_TRUE(o.exact_rss);
   EXPECT_FALSE(o.plane_bound);
   EXPECT_FALSE(o.leaf_vertices);

@@ -35,10 +35,16 @@ struct RssNode {
   // Internal: the first child (the second is first() + 1); leaf: the first triangle slot.
   std::int32_t first() const { return static_cast<std::int32_t>(packed_ & kFirstMask); }
   // 0 for an internal node; for a leaf, its number of triangles.
-  std::int32_t count() const { return static_cast<std::int32_t>(packed_ >> kFirstBits); }
+  std::int32_t count() const { return static_cast<std::int32_t>((packed_ >> kFirstBits) & kCountMask); }
   bool is_leaf() const { return count() > 0; }
   // Throws std::length_error beyond kMaxFirst or kMaxCount.
   void set_children(std::int32_t first, std::int32_t count);
+  // The node's vertices lie in a shell about the model origin thinner than kThinShell times
+  // its bounding-sphere radius (radius_bound minus their least |x|): the ball of radius
+  // radius_bound about the origin follows the node's surface, as it does a round model's
+  // patches, so cutting the volume by it is worth trying (node_pair_bound.h, origin line).
+  bool hugs_origin_ball() const { return (packed_ & kHugsBit) != 0; }
+  void set_hugs_origin_ball(bool hugs) { packed_ = (packed_ & ~kHugsBit) | (hugs ? kHugsBit : 0u); }
 
   Rss rss() const;
   // rss().axes alone: columns e0, e1, normal. Inline: the queries rebuild the axes of
@@ -51,11 +57,14 @@ struct RssNode {
 
   static constexpr int kFirstBits = 25;
   static constexpr std::int32_t kMaxFirst = (std::int32_t{1} << kFirstBits) - 1;  // ~16M triangles a model
-  static constexpr std::int32_t kMaxCount = 127;
+  static constexpr std::int32_t kMaxCount = 63;
+  static constexpr double kThinShell = 0.25;
 
  private:
   static constexpr std::uint32_t kFirstMask = (std::uint32_t{1} << kFirstBits) - 1;
-  std::uint32_t packed_ = 0;  // first (low 25 bits), count (high 7 bits)
+  static constexpr std::uint32_t kCountMask = 63;
+  static constexpr std::uint32_t kHugsBit = std::uint32_t{1} << 31;
+  std::uint32_t packed_ = 0;  // first (low 25 bits), count (6 bits), hugs_origin_ball (the top bit)
 };
 
 // The rotation of the stored quaternion q = (w, x, y, z), w = sqrt(1 - x^2 - y^2 - z^2).

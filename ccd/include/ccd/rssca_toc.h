@@ -29,6 +29,9 @@ struct RssCaTocOptions {
   bool directional = true;     // eq. 3.4 for every pair; off: eq. 3.5 with the pair's own radius
   bool center_bound = true;    // also the bound about the moving side's own centre (motion_bound.h)
   bool long_axes = true;       // a close node pair: also the cross product of the two long axes
+  // A close node pair of which a node hugs its ball about the model origin: also the line
+  // through the two origins, each node cut by that ball (ccd/README.md, "The origin line").
+  bool origin_line = true;
   bool exact_rss = false;      // the exact RSS distance where the cheap bounds would split a pair
   bool plane_bound = true;     // a close triangle pair's planes as separating axes before its exact distance
   bool leaf_vertices = true;   // a close pair with a leaf: the leaf's vertices along the other node's normal
@@ -61,9 +64,10 @@ struct RssCaTocOptions {
   BvhOptions bvh{2, BvhOptions::Split::area_heuristic};
 };
 
-// Reads "key=value" settings (stage1, directional, center_bound, long_axes, exact_rss, plane_bound, leaf_vertices,
-// split_by_reach, step_aging, split_ratio, contact_margin, max_evaluations, memory_budget,
-// memory_floor, leaf_size, hierarchy_split); throws std::invalid_argument naming an unknown key or a bad value.
+// Reads "key=value" settings (stage1, directional, center_bound, long_axes, origin_line,
+// exact_rss, plane_bound, leaf_vertices, split_by_reach, step_aging, split_ratio,
+// contact_margin, max_evaluations, memory_budget, memory_floor, leaf_size, hierarchy_split);
+// throws std::invalid_argument naming an unknown key or a bad value.
 RssCaTocOptions rssca_toc_options(const MethodSettings& settings);
 
 class RssCaToc final : public CcdMethod {
