@@ -563,6 +563,18 @@ bool expect_slab_below_exact(const ccd::SlabBound& bound, const RssBvh& a, const
   return true;
 }
 
+// A bound with one more axis against the same pair's bound without it: never narrower, and
+// a true slab below the exact distance (expect_slab_below_exact); counts the pairs it
+// separates and those it separates by more than the bound without it.
+void expect_added_axis_holds(const ccd::SlabBound& without, const ccd::SlabBound& with, const RssBvh& a,
+                             const TreeWalk& wa, std::int32_t ia, const Pose& pose, const RssBvh& b,
+                             const TreeWalk& wb, std::int32_t ib, int* separated, int* wider) {
+  ASSERT_GE(with.distance, without.distance);
+  if (!expect_slab_below_exact(with, a, wa, ia, pose, b, wb, ib)) return;
+  ++*separated;
+  *wider += with.distance > without.distance + 1e-9;
+}
+
 // A cylinder's side as CAD exporters write it: one band of `slices` quads, each two
 // triangles as long as the cylinder.
 Mesh sliver_cylinder(double radius, double length, int slices) {
@@ -603,10 +615,7 @@ TEST(NodePairBound, LongAxesAreASlabBelowTheExactDistance) {
     ccd::PlacedNode pa(a.node(ia), &pose), pb(b.node(ib), nullptr);
     const ccd::SlabBound six = ccd::node_pair_bound(pa, pb, pose, INFINITY, false, false).slab;
     const ccd::SlabBound bound = ccd::node_pair_bound(pa, pb, pose, INFINITY, false, true).slab;
-    ASSERT_GE(bound.distance, six.distance);
-    if (!expect_slab_below_exact(bound, a, wa, ia, pose, b, wb, ib)) continue;
-    ++separated;
-    wider += bound.distance > six.distance + 1e-9;
+    expect_added_axis_holds(six, bound, a, wa, ia, pose, b, wb, ib, &separated, &wider);
   }
   EXPECT_GT(separated, 1000);
   EXPECT_GT(wider, 1000) << "the seventh axis never separated more than the six";
@@ -653,10 +662,7 @@ TEST(NodePairBound, OriginLineIsASlabBelowTheExactDistance) {
     const ccd::SlabBound without = ccd::node_pair_bound(pa, pb, pose, INFINITY, false, true).slab;
     ccd::PlacedNode qa(a.node(ia), &pose), qb(b.node(ib), nullptr);
     const ccd::SlabBound bound = ccd::node_pair_bound(qa, qb, pose, INFINITY, false, true, &line).slab;
-    ASSERT_GE(bound.distance, without.distance);
-    if (!expect_slab_below_exact(bound, a, wa, ia, pose, b, wb, ib)) continue;
-    ++separated;
-    wider += bound.distance > without.distance + 1e-9;
+    expect_added_axis_holds(without, bound, a, wa, ia, pose, b, wb, ib, &separated, &wider);
   }
   EXPECT_GT(separated, 300);
   EXPECT_GT(wider, 100) << "the origin line never separated more than the other axes";
