@@ -25,7 +25,8 @@ void PlacedNode::place_axes() {
 double PlacedNode::origin_reach(const Vec3& origin, const Vec3& u) {
   if (has_origin_reach_) return origin_reach_;
   has_origin_reach_ = true;
-  if (!node_->hugs_origin_ball()) return origin_reach_ = NAN;
+  const double rho = node_->radius_bound;
+  if (!node_->hugs_origin_ball()) return origin_reach_ = rho;  // the ball alone: no cut worth its cost
   // The node lies in the ball |x - origin| <= rho (rho = radius_bound holds its vertices, so
   // its triangles) and in its volume's box: |e_i.(x - c)| <= h_i + r, |n.(x - c)| <= r. Along
   // u the ball reaches rho; where its farthest point lies beyond a face's plane m.(x - origin)
@@ -33,7 +34,7 @@ double PlacedNode::origin_reach(const Vec3& origin, const Vec3& u) {
   // (centre origin + delta m, radius sqrt(rho^2 - delta^2)): delta m.u + that radius times
   // |u - (m.u) m|. The least of these and the volume's own reach bounds the node's.
   const Mat3& e = axes();
-  const double rho = node_->radius_bound, r = node_->radius;
+  const double r = node_->radius;
   const double half_length[2] = {0.5 * node_->length[0], 0.5 * node_->length[1]};
   const double half_box[3] = {half_length[0] + r, half_length[1] + r, r};
   const Vec3 from_origin = center_ - origin;
@@ -117,13 +118,10 @@ NodePairBound node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, 
   }
   if (origin_line != nullptr && best_gap <= cutoff && (na.hugs_origin_ball() || nb.hugs_origin_ball())) {
     // The line through the two models' origins: two round models come close about it, and
-    // there each node reaches no farther than its origin ball cut by its box (a node that
-    // does not hug its ball: the ball alone, radius_bound). Of two curved caps, the flat
-    // volumes overlap where the balls' cuts leave a gap.
+    // there each node reaches no farther than its origin ball cut by its box. Of two curved
+    // caps, the flat volumes overlap where the balls' cuts leave a gap.
     const Vec3& u = origin_line->direction;
-    double reach_a_o = a.origin_reach(a_to_b.translation, u), reach_b_o = b.origin_reach(Vec3::Zero(), -u);
-    if (std::isnan(reach_a_o)) reach_a_o = na.radius_bound;
-    if (std::isnan(reach_b_o)) reach_b_o = nb.radius_bound;
+    const double reach_a_o = a.origin_reach(a_to_b.translation, u), reach_b_o = b.origin_reach(Vec3::Zero(), -u);
     const double gap = origin_line->length - reach_a_o - reach_b_o;
     if (gap > best_gap) {
       best_gap = gap;

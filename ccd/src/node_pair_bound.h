@@ -32,8 +32,9 @@ class PlacedNode {
   }
   // How far the node reaches along unit axis u from its model origin (placed at `origin`),
   // by the ball of radius radius_bound about that origin cut by its volume's box (ccd/README.md,
-  // "The origin line"); NaN when the node does not hug the ball (RssNode::hugs_origin_ball).
-  // Computed once: a node is placed for one time, whose origin line is the same for every pair.
+  // "The origin line"); the ball alone, radius_bound, when the node does not hug it
+  // (RssNode::hugs_origin_ball). Computed once: a node is placed for one time, whose origin
+  // line is the same for every pair.
   double origin_reach(const Vec3& origin, const Vec3& u);
 
  private:
