@@ -660,8 +660,7 @@ TEST(NodePairBound, OriginLineIsASlabBelowTheExactDistance) {
     const std::int32_t ia = node_near(a, pose, contact), ib = node_near(b, Pose(), contact);
     ccd::PlacedNode pa(a.node(ia), &pose), pb(b.node(ib), nullptr);
     const ccd::SlabBound without = ccd::node_pair_bound(pa, pb, pose, INFINITY, false, true).slab;
-    ccd::PlacedNode qa(a.node(ia), &pose), qb(b.node(ib), nullptr);
-    const ccd::SlabBound bound = ccd::node_pair_bound(qa, qb, pose, INFINITY, false, true, &line).slab;
+    const ccd::SlabBound bound = ccd::node_pair_bound(pa, pb, pose, INFINITY, false, true, &line).slab;
     expect_added_axis_holds(without, bound, a, wa, ia, pose, b, wb, ib, &separated, &wider);
   }
   EXPECT_GT(separated, 300);
