@@ -23,6 +23,8 @@ ifeq ($(QUICK),1)
   SWEEP_ABLATION_MODELS ?= golf.obj
   SCALING_ARGS ?= --frames 3 --sizes 2
   FRAMES_LIMIT := 20
+  # fcl on every frame of the quick set, as every other method (check_results.py --frames 20).
+  FCL_EXTRA_FRAMES ?= 20
   MIN_TIME ?= 0.1
 else
   RESULTS_DIR ?= results
@@ -45,7 +47,7 @@ SHOOT_FRAMES ?= $(FRAMES_DIR)/$(firstword $(SHOOT_SETS)).json
 # query, would take hours over thousands of steps (the shoot scenario shows how it fails).
 DROP_SKIP_METHODS ?= fcl
 # FCL's public path (0.1 to 1 s a query) runs only this many frames of the shoot sets after the first.
-FCL_EXTRA_FRAMES ?= 20
+FCL_EXTRA_FRAMES ?= 10
 # How the cells run (README.md, "Cells"): serial, parallel (GNU parallel, PARALLEL_ARGS passed
 # through), or slurm (writes a job-array script over cells.txt).
 RUN_WITH ?= serial

@@ -7,7 +7,7 @@ get_property(method_libraries GLOBAL PROPERTY CCD_METHOD_LIBRARIES)
 add_library(experiments_common lib/command_line.cpp lib/frames.cpp lib/method_registry.cpp lib/model_pair.cpp
             lib/output_file.cpp lib/reference.cpp scenarios/drop_scenario.cpp)
 target_include_directories(experiments_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib ${CMAKE_CURRENT_SOURCE_DIR}/scenarios)
-target_link_libraries(experiments_common PUBLIC ccd PRIVATE nlohmann_json::nlohmann_json ${method_libraries})
+target_link_libraries(experiments_common PUBLIC ccd nlohmann_json::nlohmann_json PRIVATE ${method_libraries})
 
 add_executable(ccd-query tools/ccd_query.cpp)
 target_link_libraries(ccd-query PRIVATE experiments_common)
@@ -46,4 +46,10 @@ if(CCD_BUILD_TESTS)
                    --build-dir ${PROJECT_BINARY_DIR} --cases ${stability_dir}/cases
                    --out ${stability_dir}/stability-rssca.csv --methods rssca --check)
   set_tests_properties(stability_rssca PROPERTIES FIXTURES_REQUIRED stability_cases TIMEOUT 900)
+
+  # The drop scenario's own references against the frames file's (tests/).
+  include(GoogleTest)
+  add_executable(test_drop_scenario tests/test_drop_scenario.cpp)
+  target_link_libraries(test_drop_scenario PRIVATE experiments_common ccd_test_support GTest::gtest_main)
+  gtest_discover_tests(test_drop_scenario DISCOVERY_TIMEOUT 60)
 endif()

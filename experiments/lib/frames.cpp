@@ -48,6 +48,32 @@ struct FieldReader {
 
 }  // namespace
 
+Frame read_frame(const nlohmann::json& f, const std::string& where) {
+  const FieldReader read{where};
+  if (!f.is_object()) read.fail("not an object");
+  Frame frame;
+  frame.fixed = read.pose(f, "fixed");
+  frame.moving.start = read.pose(f, "start");
+  frame.moving.end_translation = read.pose(f, "end").translation;
+  if (f.contains("spin_axis")) {
+    // scenario.md: R(t) = Rot(spin_axis, t spin_angle) R(q0); end.q agrees up to rounding.
+    const auto axis = read.numbers(f, "spin_axis", 3);
+    frame.moving.spin_axis = ccd::Vec3(axis[0], axis[1], axis[2]);
+    if (std::abs(frame.moving.spin_axis.norm() - 1.0) > 1e-6) read.fail("'spin_axis' is not a unit vector");
+    frame.moving.spin_axis.normalize();
+    if (!f.contains("spin_angle") || !f["spin_angle"].is_number()) read.fail("missing number 'spin_angle'");
+    frame.moving.spin_angle = f["spin_angle"].get<double>();
+    if (!std::isfinite(frame.moving.spin_angle)) read.fail("'spin_angle' is not finite");
+  } else {
+    // Without a spin, the shortest rotation from start.q to end.q.
+    const ccd::Quat q0 = read.rotation(f["start"], "q"), q1 = read.rotation(f["end"], "q");
+    const Eigen::AngleAxisd spin(q1 * q0.inverse());
+    frame.moving.spin_axis = spin.axis();
+    frame.moving.spin_angle = spin.angle();
+  }
+  return frame;
+}
+
 FramesFile load_frames(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ccd::InputError(path + ": cannot open frames file");
@@ -70,31 +96,7 @@ FramesFile load_frames(const std::string& path) {
     file.threshold = doc["threshold"].get<double>();
   }
   for (std::size_t k = 0; k < doc["frames"].size(); ++k) {
-    const std::string where = path + ": frame " + std::to_string(k);
-    const FieldReader read{where};
-    const json& f = doc["frames"][k];
-    if (!f.is_object()) read.fail("not an object");
-    Frame frame;
-    frame.fixed = read.pose(f, "fixed");
-    frame.moving.start = read.pose(f, "start");
-    frame.moving.end_translation = read.pose(f, "end").translation;
-    if (f.contains("spin_axis")) {
-      // scenario.md: R(t) = Rot(spin_axis, t spin_angle) R(q0); end.q agrees up to rounding.
-      const auto axis = read.numbers(f, "spin_axis", 3);
-      frame.moving.spin_axis = ccd::Vec3(axis[0], axis[1], axis[2]);
-      if (std::abs(frame.moving.spin_axis.norm() - 1.0) > 1e-6) read.fail("'spin_axis' is not a unit vector");
-      frame.moving.spin_axis.normalize();
-      if (!f.contains("spin_angle") || !f["spin_angle"].is_number()) read.fail("missing number 'spin_angle'");
-      frame.moving.spin_angle = f["spin_angle"].get<double>();
-      if (!std::isfinite(frame.moving.spin_angle)) read.fail("'spin_angle' is not finite");
-    } else {
-      // Without a spin, the shortest rotation from start.q to end.q.
-      const ccd::Quat q0 = read.rotation(f["start"], "q"), q1 = read.rotation(f["end"], "q");
-      const Eigen::AngleAxisd spin(q1 * q0.inverse());
-      frame.moving.spin_axis = spin.axis();
-      frame.moving.spin_angle = spin.angle();
-    }
-    file.frames.push_back(frame);
+    file.frames.push_back(read_frame(doc["frames"][k], path + ": frame " + std::to_string(k)));
   }
   return file;
 }

@@ -1,6 +1,7 @@
 // Query frames files (../shared/bench/frames/*.json, format in scenario.md).
 #pragma once
 
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -23,5 +24,9 @@ struct FramesFile {
 // Throws ccd::InputError naming the file, the frame and the field for anything malformed:
 // not JSON, no frame list, a missing or non-numeric field, a quaternion that is not unit.
 FramesFile load_frames(const std::string& path);
+
+// One frame of such a file, as load_frames reads it (`where` names it in errors): what
+// writes frames reads them back with it to ask about exactly what every reader will.
+Frame read_frame(const nlohmann::json& frame, const std::string& where);
 
 }  // namespace experiments

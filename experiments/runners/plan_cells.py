@@ -2,8 +2,8 @@
 """Plans the shoot and drop scenarios as independent commands (`make cells`). Writes into
 RESULTS_DIR:
   untimed.txt  one shell command per line, untimed (may fill every core): each drop model's
-               simulation followed by its references (one line: the references read the
-               simulation's frames), the FAST-like's offline decomposition, each (frame set,
+               simulation, which writes its frames and their references, the FAST-like's
+               offline decomposition, each (frame set,
                model)'s reference answers; no line reads or writes what another writes, so
                they may run in any order and at once (run_cells.py checks it);
   cells.txt    one shell command per line, one per (scenario, frame set, model, method)
@@ -59,7 +59,7 @@ def main():
     ap.add_argument("--drop-skip-methods", default="", help="registry methods the drop leaves out, comma-separated")
     ap.add_argument("--drop-args", default="", help="ccd-drop's flags, e.g. '--drops 3'")
     ap.add_argument("--limit", type=int, help="only the first N frames of each frame set (a quick check)")
-    ap.add_argument("--fcl-extra-frames", type=int, default=20,
+    ap.add_argument("--fcl-extra-frames", type=int, default=10,
                     help=f"frames of `{SLOW_METHOD}` on the shoot sets after the first")
     ap.add_argument("--min-time", default="1", help="ccd-bench --min_time of each cell")
     args = ap.parse_args()
@@ -84,18 +84,17 @@ def main():
     limit = ["--limit", args.limit] if args.limit else []
     fast_cache = os.path.join(r, "cache", "fast")
 
-    # The drop chains first: each is the longest line (a simulation of thousands of steps, then
-    # their references), so a pool running untimed.txt in order ends on the short lines.
+    # The drops first: each is the longest line (a simulation of thousands of steps, each
+    # step's reference answer found as the simulation asks it, and written beside its frames),
+    # so a pool running untimed.txt in order ends on the short lines.
     untimed, frames_of = [], {}  # frames_of: (scenario, frame set) -> frames file
     for m in drop_models:
         s = "drop-" + stem(m)
         frames_of["drop", s] = os.path.join(r, "frames", s + ".json")
         untimed.append(making(os.path.join(r, "frames"), os.path.join(r, "reference", s))
                        + command(os.path.join(b, "ccd-drop"), "--model", os.path.join(args.models_dir, m),
-                                 "--out", frames_of["drop", s], *shlex.split(args.drop_args)) + " && "
-                       + command(os.path.join(b, "ccd-reference"), "--moving", os.path.join(args.models_dir, m),
-                                 "--frames", frames_of["drop", s], "--csv",
-                                 os.path.join(r, "reference", s, stem(m) + ".csv"), *limit))
+                                 "--out", frames_of["drop", s], "--reference_csv",
+                                 os.path.join(r, "reference", s, stem(m) + ".csv"), *shlex.split(args.drop_args)))
 
     untimed.append(command(os.path.join(b, "fast-decompose"), "--cache", fast_cache, "--csv",
                            os.path.join(r, "fast-pieces.csv"),

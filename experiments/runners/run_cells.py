@@ -78,9 +78,10 @@ def read_lines(path):
         return [line.rstrip("\n") for line in f if line.strip()]
 
 
-# The tools' flags whose value is a path they write (ccd-reference --csv, ccd-drop --out,
-# fast-decompose --cache DIR and --csv, ccd-bench --out= --models_out= --benchmark_out=).
-WRITE_FLAGS = ("--csv", "--out", "--cache", "--models_out", "--benchmark_out")
+# The tools' flags whose value is a path they write (ccd-reference --csv, ccd-drop --out and
+# --reference_csv, fast-decompose --cache DIR and --csv, ccd-bench --out= --models_out=
+# --benchmark_out=).
+WRITE_FLAGS = ("--csv", "--out", "--reference_csv", "--cache", "--models_out", "--benchmark_out")
 SHELL_CONTROL = {"&&", "||", ";", "|", "&"}
 
 

@@ -6,6 +6,7 @@
 #include <random>
 #include <sstream>
 
+#include "frames.h"
 #include "reference.h"
 
 namespace experiments {
@@ -59,8 +60,9 @@ nlohmann::json pose_json(const ccd::Pose& pose) {
 
 }  // namespace
 
-std::string simulate_drops(const ccd::Mesh& mesh, const DropSettings& s, void (*progress)(int, int, long)) {
+DropRun simulate_drops(const ccd::Mesh& mesh, const DropSettings& s, void (*progress)(int, int, long)) {
   ReferenceOracle oracle(mesh, mesh);
+  DropRun run;
   std::mt19937 rng(s.seed);
   std::uniform_real_distribution<double> jitter(-s.jitter, s.jitter), spin(0.0, s.max_spin);
   const Mat3 inverse_inertia = inverse_box_inertia(mesh);
@@ -79,19 +81,24 @@ std::string simulate_drops(const ccd::Mesh& mesh, const DropSettings& s, void (*
       // Semi-implicit Euler: gravity sets the step's velocity, then the step is the
       // scenario's linear motion.
       body.velocity.z() -= s.gravity * s.step_seconds;
-      ccd::LinearMotion motion;
-      motion.start = body.pose;
-      motion.end_translation = body.pose.translation + body.velocity * s.step_seconds;
+      ccd::LinearMotion step_motion;
+      step_motion.start = body.pose;
+      step_motion.end_translation = body.pose.translation + body.velocity * s.step_seconds;
       const double w = body.angular_velocity.norm();
-      motion.spin_axis = w > 0.0 ? Vec3(body.angular_velocity / w) : Vec3::UnitX();
-      motion.spin_angle = w * s.step_seconds;
-      frames.push_back({{"drop", drop}, {"step", step}, {"fixed", pose_json(fixed)}, {"start", pose_json(motion.start)},
-                        {"end", pose_json(motion.at(1.0))},
-                        {"spin_axis", {motion.spin_axis.x(), motion.spin_axis.y(), motion.spin_axis.z()}},
-                        {"spin_angle", motion.spin_angle}});
+      step_motion.spin_axis = w > 0.0 ? Vec3(body.angular_velocity / w) : Vec3::UnitX();
+      step_motion.spin_angle = w * s.step_seconds;
+      frames.push_back({{"drop", drop}, {"step", step}, {"fixed", pose_json(fixed)},
+                        {"start", pose_json(step_motion.start)}, {"end", pose_json(step_motion.at(1.0))},
+                        {"spin_axis", {step_motion.spin_axis.x(), step_motion.spin_axis.y(), step_motion.spin_axis.z()}},
+                        {"spin_angle", step_motion.spin_angle}});
+      // The step as the file gives it back (the quaternions' rounding): what every method
+      // and the reference are asked.
+      const Frame frame = read_frame(frames.back(), "drop " + std::to_string(drop) + " step " + std::to_string(step));
+      const ccd::LinearMotion& motion = frame.moving;
 
-      const ccd::CcdQuery query{motion, fixed, s.threshold};
+      const ccd::CcdQuery query{motion, frame.fixed, s.threshold};
       const ReferenceAnswer contact = oracle.answer(query);
+      run.references.push_back(contact);
       if (contact.t_thr < 0.0) {
         body.pose = motion.at(1.0);
         continue;
@@ -134,7 +141,8 @@ std::string simulate_drops(const ccd::Mesh& mesh, const DropSettings& s, void (*
                           {"max_spin", s.max_spin},
                           {"restitution", s.restitution}}},
                         {"frames", frames}};
-  return doc.dump(1) + "\n";
+  run.frames_json = doc.dump(1) + "\n";
+  return run;
 }
 
 }  // namespace experiments

@@ -8,8 +8,10 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "ccd/mesh.h"
+#include "reference.h"
 
 namespace experiments {
 
@@ -27,10 +29,18 @@ struct DropSettings {
   double threshold = 1e-3;     // contact distance
 };
 
+// What a simulation writes: the frames file text (scenario.md's format, plus each frame's
+// drop and step), and the reference answer of every frame, in order.
+struct DropRun {
+  std::string frames_json;
+  std::vector<ReferenceAnswer> references;
+};
+
 // Simulates every drop with the reference oracle as the contact finder (independent of
-// the methods under test) and returns the frames file text (scenario.md's format, plus
-// each frame's drop and step). `progress` is called after each drop.
-std::string simulate_drops(const ccd::Mesh& mesh, const DropSettings& settings,
-                           void (*progress)(int drop, int drops, long frames) = nullptr);
+// the methods under test). Each step's query is its frame as the file gives it back
+// (read_frame), so the oracle's answer that steered the step is the frame's reference,
+// the one ccd-reference computes from the file. `progress` is called after each drop.
+DropRun simulate_drops(const ccd::Mesh& mesh, const DropSettings& settings,
+                       void (*progress)(int drop, int drops, long frames) = nullptr);
 
 }  // namespace experiments

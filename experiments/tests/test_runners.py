@@ -32,8 +32,7 @@ def plan_lines():
     """untimed.txt as plan_cells.py writes it, for two shoot sets, two models and one drop model."""
     r, b, m, f = "R", "B/bin", "M", "F"
     lines = [f"mkdir -p {r}/frames {r}/reference/drop-golf && {b}/ccd-drop --model {m}/golf.obj "
-             f"--out {r}/frames/drop-golf.json --drops 3 && {b}/ccd-reference --moving {m}/golf.obj "
-             f"--frames {r}/frames/drop-golf.json --csv {r}/reference/drop-golf/golf.csv",
+             f"--out {r}/frames/drop-golf.json --reference_csv {r}/reference/drop-golf/golf.csv --drops 3",
              f"{b}/fast-decompose --cache {r}/cache/fast --csv {r}/fast-pieces.csv {m}/golf.obj {m}/teapot.obj "
              "|| [ $? -eq 3 ]"]
     for s in ("shoot-1", "shoot-3"):
@@ -44,8 +43,8 @@ def plan_lines():
 
 
 def test_the_planned_untimed_lines_are_independent():
-    """Each line writes its own files; the drop's references read its simulation's frames in the
-    same line; the folders every line of a set makes (mkdir -p) are not a dependency."""
+    """Each line writes its own files (the drop its frames and their references); the folders
+    every line of a set makes (mkdir -p) are not a dependency."""
     lines = plan_lines()
     assert run_cells.untimed_dependencies(lines) == [[] for _ in lines]
     assert run_cells.dependency_waves(lines) == [list(range(len(lines)))]

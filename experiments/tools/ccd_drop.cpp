@@ -1,7 +1,8 @@
 // ccd-drop: simulates the drop scenario (drop_scenario.h) on one model and writes its
-// step queries as a frames file.
+// step queries as a frames file, and their reference answers.
 //
-//   ccd-drop --model A.obj --out drop-A.json [--drops N] [--seed S] [--max_steps N] [--quiet]
+//   ccd-drop --model A.obj --out drop-A.json [--reference_csv A.csv] [--drops N] [--seed S]
+//            [--max_steps N] [--quiet]
 #include <iostream>
 
 #include "ccd/mesh.h"
@@ -12,11 +13,15 @@
 
 namespace {
 
-constexpr const char* kUsage = R"(usage: ccd-drop --model A.obj --out FRAMES.json [--drops N] [--seed S] [--max_steps N] [--quiet]
+constexpr const char* kUsage = R"(usage: ccd-drop --model A.obj --out FRAMES.json [--reference_csv REF.csv] [--drops N] [--seed S]
+                [--max_steps N] [--quiet]
 Drops a normalised copy of the model onto a fixed copy, N times (default 200), and writes
 every simulation step as a query frame (scenario.md's format, with drop and step). The
 contacts that steer the simulation come from the reference (FCL's distance with
 certified subdivision), so the recorded queries are the same for every method.
+  --reference_csv REF.csv
+                       also write those reference answers, asked of each step as the frames
+                       file gives it back: the CSV ccd-reference would compute from FRAMES.json
 Exit status: 0 done, 2 bad usage or input.
 )";
 
@@ -29,7 +34,7 @@ void show_progress(int drop, int drops, long frames) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string model, out;
+  std::string model, out, reference;
   experiments::DropSettings settings;
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
@@ -53,6 +58,7 @@ int main(int argc, char** argv) {
       return 0;
     } else if (flag == "--model") model = value();
     else if (flag == "--out") out = value();
+    else if (flag == "--reference_csv") reference = value();
     else if (flag == "--drops") settings.drops = count();
     else if (flag == "--seed") settings.seed = static_cast<std::uint32_t>(count());
     else if (flag == "--max_steps") settings.max_steps = count();
@@ -68,7 +74,9 @@ int main(int argc, char** argv) {
   }
   try {
     const ccd::Mesh mesh = experiments::load_model(model, true);
-    experiments::write_whole_file(out, experiments::simulate_drops(mesh, settings, show_progress));
+    const experiments::DropRun run = experiments::simulate_drops(mesh, settings, show_progress);
+    experiments::write_whole_file(out, run.frames_json);
+    if (!reference.empty()) experiments::write_whole_file(reference, experiments::references_csv(run.references));
     if (!g_quiet) std::cerr << "\n";
   } catch (const std::exception& e) {
     std::cerr << "ccd-drop: " << e.what() << "\n";
