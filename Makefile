@@ -43,10 +43,10 @@ else
 endif
 # The frames of the single-set targets (bench, sweep, scaling, plots): the first shoot set.
 SHOOT_FRAMES ?= $(FRAMES_DIR)/$(firstword $(SHOOT_SETS)).json
-# The drop runs every method of the registry but these: FCL's public path, at 0.1 to 1 s a
+# The drop runs every method of the registry but these: FCL's public path, at 0.1 to 4 s a
 # query, would take hours over thousands of steps (the shoot scenario shows how it fails).
 DROP_SKIP_METHODS ?= fcl
-# FCL's public path (0.1 to 1 s a query) runs only this many frames of the shoot sets after the first.
+# FCL's public path (0.1 to 4 s a query) runs only this many frames of the shoot sets after the first.
 FCL_EXTRA_FRAMES ?= 10
 # How the cells run (README.md, "Cells"): serial, parallel (GNU parallel, PARALLEL_ARGS passed
 # through), or slurm (writes a job-array script over cells.txt).

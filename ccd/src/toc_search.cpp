@@ -138,11 +138,12 @@ class TocSearch {
     queue_.push_back({earliest, round_down(earliest), 0.0f, 0, 0});
   }
 
-  // Puts a pair to wait in the heap, grown by half its size when full (not doubled: the
-  // heap is the search's memory, and a query's peak is what it holds), up to its room.
+  // Puts a pair to wait in the heap, grown by a quarter of its size when full (not
+  // doubled: the heap is the search's memory, and what it holds beyond a query's peak is
+  // held for nothing; the copies are a cold query's only), up to its room.
   void wait(const TimedPair& p) {
     if (queue_.size() == queue_.capacity()) {
-      const std::size_t grown = std::max<std::size_t>(64, queue_.size() + queue_.size() / 2);
+      const std::size_t grown = std::max<std::size_t>(64, queue_.size() + queue_.size() / 4);
       queue_.reserve(queue_.size() < max_waiting_ ? std::min(grown, max_waiting_) : grown);
     }
     queue_.emplace_back();
@@ -209,14 +210,21 @@ class TocSearch {
     ++result_.stats.bv_tests;
     PlacedNode& na = placed_[static_cast<std::size_t>(pa)];
     PlacedNode& nb = placed_[static_cast<std::size_t>(pb)];
-    Evaluated e{ia, ib, pa, pb, 0, false, {}, na.center(), na.sphere_radius(), na.node().radius_bound,
-                std::max(threshold_, options_.split_ratio * (na.sphere_radius() + nb.sphere_radius()))};
+    const double split_distance =
+        std::max(threshold_, options_.split_ratio * (na.sphere_radius() + nb.sphere_radius()));
     const NodePairBound bound =
-        node_pair_bound(na, nb, pose_, e.split_distance, options_.exact_rss, options_.long_axes,
+        node_pair_bound(na, nb, pose_, split_distance, options_.exact_rss, options_.long_axes,
                         options_.origin_line && origin_line_.length > 0.0 ? &origin_line_ : nullptr);
-    e.bound = bound.slab;
+    // Member by member: a braced initializer had the pair zeroed first (rep stos, 3% of a query).
+    Evaluated e;
+    e.a = ia, e.b = ib, e.placed_a = pa, e.placed_b = pb, e.placed_end = 0;
     e.split_a = options_.split_by_reach ? bound.a_reaches_farther : split_size(na.node()) >= split_size(nb.node());
-    if (options_.leaf_vertices && !(e.bound.distance > e.split_distance)) {
+    e.bound = bound.slab;
+    e.center_a = na.center();
+    e.radius = na.sphere_radius();
+    e.radius_bound = na.node().radius_bound;
+    e.split_distance = split_distance;
+    if (options_.leaf_vertices && !(e.bound.distance > split_distance)) {
       if (na.node().is_leaf()) keep_wider(leaf_vertex_bound(a_, na.node(), &pose_, nb), &e.bound);
       if (nb.node().is_leaf()) keep_wider(leaf_vertex_bound(b_, nb.node(), nullptr, na), &e.bound);
     }
@@ -232,28 +240,24 @@ class TocSearch {
   Evaluated triangle_pair(std::int32_t sa, std::int32_t sb) {
     const Triangle tri_a = slot_triangle_at(a_, sa, pose_);
     const Triangle tri_b = slot_triangle_of(b_, sb);
-    Evaluated e{~sa, sb, -1, -1, 0, false, {}, Vec3::Zero(), 0.0, slot_radius_bound(a_, sa), 0.0};
-    Vec3 center_b;
-    double rb;
-    triangle_sphere(tri_a, &e.center_a, &e.radius);
+    Vec3 center_a, center_b;
+    double ra, rb;
+    triangle_sphere(tri_a, &center_a, &ra);
     triangle_sphere(tri_b, &center_b, &rb);
-    const Vec3 between = center_b - e.center_a;
+    // Every member given, as node_pair's.
+    auto evaluated = [&](const SlabBound& bound, double split_distance) -> Evaluated {
+      return {~sa, sb, -1, -1, 0, false, bound, center_a, ra, slot_radius_bound(a_, sa), split_distance};
+    };
+    const Vec3 between = center_b - center_a;
     const double length = between.norm();
-    const double far = std::max(threshold_, options_.split_ratio * (e.radius + rb));
-    if (length - e.radius - rb > far) {
-      e.bound = {length - e.radius - rb, between / length};
-      e.split_distance = far;
-      return e;
-    }
-    e.split_distance = far;
+    const double far = std::max(threshold_, options_.split_ratio * (ra + rb));
+    if (length - ra - rb > far) return evaluated({length - ra - rb, between / length}, far);
     if (options_.plane_bound) {
-      e.bound = triangle_plane_bound(tri_a, tri_b, e.center_a);
-      if (e.bound.distance > far) return e;
+      const SlabBound planes = triangle_plane_bound(tri_a, tri_b, center_a);
+      if (planes.distance > far) return evaluated(planes, far);
     }
     ++result_.stats.tri_tests;
-    e.bound = slab_of(triangle_distance(tri_a, tri_b));
-    e.split_distance = threshold_;
-    return e;
+    return evaluated(slab_of(triangle_distance(tri_a, tri_b)), threshold_);
   }
 
   // Evaluates a close pair's children now: the far ones advanced at once, the close ones

@@ -3,6 +3,7 @@
 // cover every pair once and can be restarted from without losing exactness).
 #include <gtest/gtest.h>
 
+#include <cfloat>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -14,6 +15,7 @@
 #include "ccd/triangle_distance.h"
 #include "test_support.h"
 #include "../src/node_pair_bound.h"  // internal: the slab bounds of the searches
+#include "../src/round_up.h"         // internal: rounding to the stored single precision
 
 using namespace ccd_test;
 using ccd::FrontList;
@@ -320,6 +322,33 @@ TEST(RssBvh, AreaHeuristicSplitsNoWorseThanTheLongestAxisOnTheArea) {
     const double heuristic = root_children_cost(ccd::BvhOptions::Split::area_heuristic);
     const double longest_axis = root_children_cost(ccd::BvhOptions::Split::longest_axis);
     EXPECT_LE(heuristic, longest_axis * (1.0 + 1e-9)) << "seed " << seed;
+  }
+}
+
+// The stored volumes and the heap's bounds round to single precision in one direction:
+// the least float at or above x (round_up), the greatest at or below (round_down), by
+// stepping the bit pattern. Against std::nextafter, and by definition, over magnitudes
+// from the subnormal to beyond the largest float, both signs, zeros and infinities.
+TEST(Rounding, ToTheNearestFloatOnTheSafeSide) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> mantissa(1.0, 2.0);
+  std::uniform_int_distribution<int> exponent(-160, 140);
+  std::vector<double> xs = {0.0, -0.0, 1e-46, -1e-46, 1e-300, -1e-300, 1.0, -1.0, 0.1, -0.1,
+                            double(FLT_MAX), -double(FLT_MAX), 1e39, -1e39, INFINITY, -INFINITY};
+  for (int i = 0; i < 20000; ++i) xs.push_back((i % 2 ? -1.0 : 1.0) * std::ldexp(mantissa(rng), exponent(rng)));
+  for (const double x : xs) {
+    const float up = ccd::round_up(x), down = ccd::round_down(x);
+    const float f = static_cast<float>(x);
+    EXPECT_EQ(up, double(f) >= x ? f : std::nextafter(f, INFINITY)) << x;
+    EXPECT_EQ(down, double(f) <= x ? f : std::nextafter(f, -INFINITY)) << x;
+    EXPECT_GE(double(up), x);
+    EXPECT_LE(double(down), x);
+    if (std::isfinite(up)) {  // the least such float
+      EXPECT_LT(double(std::nextafter(up, -INFINITY)), x) << x;
+    }
+    if (std::isfinite(down)) {
+      EXPECT_GT(double(std::nextafter(down, INFINITY)), x) << x;
+    }
   }
 }
 

@@ -29,7 +29,7 @@ import sys
 
 from registry import registry_methods
 
-# FCL's public path takes 0.1 to 1 s a query: on the frame sets after the first it runs only
+# FCL's public path takes 0.1 to 4 s a query: on the frame sets after the first it runs only
 # the first --fcl-extra-frames frames (README.md, "Run time").
 SLOW_METHOD = "fcl"
 

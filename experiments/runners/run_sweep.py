@@ -11,7 +11,7 @@ its techniques switched off or retuned at the default threshold (an ablation); t
 for RSS-CA-ToC (each addition over RSS-CA off, the split ratio, the margin, the leaf size); the
 FAST-like's threshold and its other decomposition (the depth bound); FCL's only knob for meshes, its bounding volume
 (on the first 50 frames: FRAME_LIMITS). FCL's public
-continuousCollide has no setting that changes its answers and takes 0.1 to 1 s a query,
+continuousCollide has no setting that changes its answers and takes 0.1 to 4 s a query,
 so it is not swept (its shoot rows show how it fails).
 
 --ablation-frames FILE runs, on that second frames file and --ablation-models, the ablation

@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "frames.h"
-#include "reference.h"
 
 namespace experiments {
 namespace {
