@@ -244,7 +244,7 @@ class TocSearch {
     double ra, rb;
     triangle_sphere(tri_a, &center_a, &ra);
     triangle_sphere(tri_b, &center_b, &rb);
-    // Every member given, as node_pair's.
+    // Every member given: a braced initializer that leaves one out has the pair zeroed first.
     auto evaluated = [&](const SlabBound& bound, double split_distance) -> Evaluated {
       return {~sa, sb, -1, -1, 0, false, bound, center_a, ra, slot_radius_bound(a_, sa), split_distance};
     };
