@@ -3,9 +3,9 @@
 RESULTS_DIR:
   untimed.txt  one shell command per line, untimed (may fill every core): each drop model's
                simulation, which writes its frames and their references, the FAST-like's
-               offline decomposition, each (frame set,
-               model)'s reference answers; no line reads or writes what another writes, so
-               they may run in any order and at once (run_cells.py checks it);
+               offline decomposition, each (frame set, model)'s reference answers; no line
+               reads or writes what another writes, so they may run in any order and at once
+               (run_cells.py checks it);
   cells.txt    one shell command per line, one per (scenario, frame set, model, method)
                cell, timed (never two on one core): ccd-bench on that cell alone, writing
                its own parts into RESULTS_DIR/parts/;
