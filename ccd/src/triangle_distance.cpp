@@ -1,7 +1,9 @@
 // Exact triangle-triangle distance. For disjoint triangles the closest pair is either
 // an edge-edge pair or a vertex against the other triangle's face; when no such pair
 // is at distance 0 the triangles can still cross, and then an edge of one pierces the
-// other (checked last).
+// other (checked last). An edge pair whose closest points leave each triangle on its own
+// side of them is the answer at once (PQP's TriDist), as it is for most pairs a search
+// measures.
 #include <cmath>
 
 #include "ccd/triangle_distance.h"
@@ -48,7 +50,15 @@ ClosestPoints triangle_distance(const Triangle& a, const Triangle& b) {
     for (int j = 0; j < 3; ++j) {
       double s, t;
       const double d = segment_distance_squared(a.v[i], edge_a[i], b.v[j], edge_b[j], &s, &t);
-      if (d < best.distance) best = {d, a.v[i] + s * edge_a[i], b.v[j] + t * edge_b[j]};
+      const Vec3 p = a.v[i] + s * edge_a[i], q = b.v[j] + t * edge_b[j];
+      // The two edges' closest points p, q: every point x of edge i has (x - p).(q - p) <= 0
+      // and every y of edge j (y - q).(q - p) >= 0 (each point is the nearest of its edge to
+      // the other). When each triangle's third vertex keeps its side too, so do the
+      // triangles, the convex hulls of their vertices, and no two points of them are closer
+      // than |q - p| (PQP's TriDist, Larsen et al. 1999).
+      const Vec3 v = q - p;
+      if (v.dot(a.v[(i + 2) % 3] - p) <= 0.0 && v.dot(b.v[(j + 2) % 3] - q) >= 0.0) return {std::sqrt(d), p, q};
+      if (d < best.distance) best = {d, p, q};
     }
   if (best.distance == 0.0) return best;
 

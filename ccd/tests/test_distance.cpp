@@ -195,6 +195,47 @@ TEST(TrianglePlaneBound, IsASlabBelowTheExactDistance) {
   EXPECT_GT(tight, 20) << "parallel copies are separated by their planes exactly";
 }
 
+TEST(TriangleDistance, DisjointTrianglesAreAtTheirNearestEdgeOrVertexCandidate) {
+  // Two triangles on either side of a plane are closest at a pair of edges or at a vertex
+  // over the other's face: the distance must be the least of those fifteen candidates,
+  // each computed here on its own (segment_distance, the nearest point of a triangle),
+  // whichever candidate the method stops at. Gaps from 1e-7 to 1, triangles tilted
+  // anywhere or lying nearly flat against the plane (where a vertex over a face wins).
+  std::mt19937 rng(210);
+  for (int i = 0; i < 20000; ++i) {
+    SCOPED_TRACE("case " + std::to_string(i));
+    const Vec3 n = random_unit_vector(rng);
+    const bool flat = i % 3 == 0;
+    auto side = [&](double lowest) {
+      Triangle t = random_triangle(rng, random_vector(rng, 2.0), 2.0);
+      if (flat)
+        for (Vec3& v : t.v) v -= (1.0 - uniform(rng, 0.0, 0.05)) * n.dot(v) * n;  // squashed towards the plane
+      double least = INFINITY;
+      for (const Vec3& v : t.v) least = std::min(least, n.dot(v));
+      for (Vec3& v : t.v) v += (lowest - least) * n;
+      return t;
+    };
+    const double gap = std::pow(10.0, uniform(rng, -7.0, 0.0));
+    const Triangle above = side(gap);
+    Triangle below = side(0.0);
+    for (Vec3& v : below.v) v = -v;  // reflected: its highest point is now on the plane
+    double candidate = INFINITY;
+    for (int j = 0; j < 3; ++j) {
+      for (int k = 0; k < 3; ++k)
+        candidate = std::min(candidate, ccd::segment_distance(below.v[j], below.v[(j + 1) % 3], above.v[k],
+                                                              above.v[(k + 1) % 3])
+                                            .distance);
+      candidate = std::min({candidate, point_triangle_distance(below.v[j], above),
+                            point_triangle_distance(above.v[j], below)});
+    }
+    const ClosestPoints c = ccd::triangle_distance(below, above);
+    EXPECT_NEAR(c.distance, candidate, 1e-12);
+    EXPECT_NEAR((c.point_a - c.point_b).norm(), c.distance, 1e-12);
+    EXPECT_LE(point_triangle_distance(c.point_a, below), 1e-12);
+    EXPECT_LE(point_triangle_distance(c.point_b, above), 1e-12);
+  }
+}
+
 TEST(TriangleDistance, ParallelTrianglesAtKnownGap) {
   std::mt19937 rng(202);
   for (int i = 0; i < 40; ++i) {
