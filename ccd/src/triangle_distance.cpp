@@ -2,8 +2,8 @@
 // an edge-edge pair or a vertex against the other triangle's face; when no such pair
 // is at distance 0 the triangles can still cross, and then an edge of one pierces the
 // other (checked last). An edge pair whose closest points leave each triangle on its own
-// side of them is the answer at once (PQP's TriDist), as it is for most pairs a search
-// measures.
+// side of them is the answer at once (PQP's TriDist; on the golf ball's shoot-1 this took
+// the function's instructions from 2.49 to 0.95 million, ccd/README.md).
 #include <cmath>
 
 #include "ccd/triangle_distance.h"
