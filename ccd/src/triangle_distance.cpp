@@ -3,7 +3,8 @@
 // is at distance 0 the triangles can still cross, and then an edge of one pierces the
 // other (checked last). An edge pair whose closest points leave each triangle on its own
 // side of them is the answer at once (PQP's TriDist; on the golf ball's shoot-1 this took
-// the function's instructions from 2.49 to 0.95 million, ccd/README.md).
+// the function's instructions from 2.49 to 0.95 million: ccd/README.md gives the argument,
+// ccd/MEASUREMENTS.md the measurements).
 #include <cmath>
 
 #include "ccd/triangle_distance.h"
