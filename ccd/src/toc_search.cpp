@@ -128,8 +128,9 @@ class TocSearch {
 
  private:
   // Every waiting pair is clear until its time, none earlier than the heap's top, so the
-  // root pair at that time covers them all (ccd/README.md, "Memory"): the heap drops to one
-  // pair, once per time (again at the same time it would only rebuild the same heap).
+  // root pair at that time covers them all (ccd/README.md, "The heap's memory and its
+  // cap"): the heap drops to one pair, once per time (again at the same time it would only
+  // rebuild the same heap).
   void restart() {
     const double earliest = queue_.front().time;
     if (!(earliest > restarted_at_)) return;

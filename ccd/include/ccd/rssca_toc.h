@@ -52,8 +52,9 @@ struct RssCaTocOptions {
   // Bytes a triangle of the moving model the method may hold, hierarchy included (0, the
   // default: no cap). The waiting pairs get what the hierarchy leaves, and never less than
   // memory_floor bytes; when they fill it the search starts again from the root pair at
-  // the earliest waiting time (ccd/README.md, "Memory"). Off by default: where a query
-  // needs more than the cap, restarts cost many times the query and save little memory.
+  // the earliest waiting time (ccd/README.md, "The heap's memory and its cap"). Off by
+  // default: where a query needs more than the cap, restarts cost many times the query and
+  // save little memory.
   double memory_budget = 0.0;
   // With a budget: a model of a few thousand triangles or fewer has a budget its hierarchy
   // nearly fills (a 12-triangle box's is less than its hierarchy), so the cap would buy
