@@ -142,7 +142,7 @@ finish:
 cells: build
 	$(PYTHON) experiments/runners/plan_cells.py --results-dir $(RESULTS_DIR) --build-dir $(BUILD_DIR) \
 	  --models-dir $(MODELS_DIR) --frames-dir $(FRAMES_DIR) --shoot-sets "$(SHOOT_SETS)" --models $(MODELS) \
-	  --drop-models $(DROP_MODELS) --drop-skip-methods "$(DROP_SKIP_METHODS)" --drop-args "$(DROP_ARGS)" \
+	  --drop-models "$(DROP_MODELS)" --drop-skip-methods "$(DROP_SKIP_METHODS)" --drop-args "$(DROP_ARGS)" \
 	  --fcl-extra-frames $(FCL_EXTRA_FRAMES) --min-time $(MIN_TIME) $(if $(FRAMES_LIMIT),--limit $(FRAMES_LIMIT))
 
 # Runs what `make cells` planned: the untimed commands, then the timed cells (RUN_WITH).
@@ -173,6 +173,26 @@ seed-check: deps build
 	$(MAKE) --no-print-directory cells run-cells merge goals RESULTS_DIR=$(SEED_DIR)/results \
 	  FRAMES_DIR=$(SEED_DIR)/frames SHOOT_SETS="$(foreach s,$(SHOOT_SETS),$(s)-seed$(SEED))" \
 	  DROP_ARGS="$(DROP_ARGS) --seed $(SEED)"
+
+# The cells and the goals on frames from distributions the public sets do not cover
+# (ccd/MEASUREMENTS.md, "Other distributions"), each drawn by gen_frames.py with SEED:
+# shoot-3's wide paths with shoot-4's spin, a spin of six radians, short nearly head-on
+# paths. Shoot cells only; into DIST_DIR, results/ untouched. About as long as the cells of
+# `make reproduce`.
+DISTRIBUTIONS := wide-spin spin-6 head-on
+DISTRIBUTION_FLAGS_wide-spin := --distance 260 --jitter 90 --angle 3.0
+DISTRIBUTION_FLAGS_spin-6 := --angle 6.0
+DISTRIBUTION_FLAGS_head-on := --distance 80 --jitter 10
+DIST_DIR ?= $(BUILD_DIR)/distributions-$(SEED)
+.PHONY: distribution-check
+distribution-check: deps build
+	mkdir -p $(DIST_DIR)/frames
+	$(foreach d,$(DISTRIBUTIONS),$(PYTHON) $(SHARED_DIR)/bench/gen_frames.py --seed $(SEED) \
+	  $(DISTRIBUTION_FLAGS_$(d)) > $(DIST_DIR)/frames/$(d).json.partial && \
+	  mv $(DIST_DIR)/frames/$(d).json.partial $(DIST_DIR)/frames/$(d).json &&) true
+	$(call START_RUN,$(DIST_DIR)/results,make distribution-check SEED=$(SEED)$(if $(QUICK), QUICK=$(QUICK)))
+	$(MAKE) --no-print-directory cells run-cells merge goals RESULTS_DIR=$(DIST_DIR)/results \
+	  FRAMES_DIR=$(DIST_DIR)/frames SHOOT_SETS="$(DISTRIBUTIONS)" DROP_MODELS=
 
 # The shoot-1 driver of the RSS-CA and baselines issues: every method on the torus knot
 # and the golf ball, with the RSS-CA issue's targets against what it measured.
