@@ -76,6 +76,16 @@ PROVENANCE = mkdir -p $(RESULTS_DIR)/provenance && $(PYTHON) experiments/runners
 START_RUN = rm -rf $(1)/reference $(1)/parts $(1)/provenance && mkdir -p $(1) && \
   $(PYTHON) experiments/runners/machine_info.py $(1)/machine.json --build-dir $(BUILD_DIR) --outputs $(1) $(3) \
   --command "$(2)"
+# The cells and the goals of `make reproduce` on frames it does not have: folder $(1) holds
+# the frame sets $(2) in frames/ and gets the run in results/ (START_RUN, recording the
+# command $(3)); $(4): further variables of the sub-make. Two recipe lines, the second marked
+# `+` as a recursive make (make sees no literal $(MAKE) through a call), so that `make -n`
+# prints the first and runs the sub-make as it did. For seed-check and distribution-check.
+define CHECK_CELLS
+$(call START_RUN,$(1)/results,$(3))
++$(MAKE) --no-print-directory cells run-cells merge goals RESULTS_DIR=$(1)/results \
+  FRAMES_DIR=$(1)/frames SHOOT_SETS="$(2)" $(4)
+endef
 # A step of `make reproduce`, with the time it took.
 STEP = s=$$(date +%s); $(MAKE) --no-print-directory $(1) && echo "reproduce: make $(1) took $$(( $$(date +%s) - s )) s"
 
@@ -169,10 +179,8 @@ SEED_DIR ?= $(BUILD_DIR)/seed-$(SEED)
 seed-check: deps build
 	$(PYTHON) experiments/runners/seed_frames.py --gen-frames $(SHARED_DIR)/bench/gen_frames.py \
 	  --frames-dir $(FRAMES_DIR) --sets "$(SHOOT_SETS)" --seed $(SEED) --out-dir $(SEED_DIR)/frames --python $(PYTHON)
-	$(call START_RUN,$(SEED_DIR)/results,make seed-check SEED=$(SEED)$(if $(QUICK), QUICK=$(QUICK)))
-	$(MAKE) --no-print-directory cells run-cells merge goals RESULTS_DIR=$(SEED_DIR)/results \
-	  FRAMES_DIR=$(SEED_DIR)/frames SHOOT_SETS="$(foreach s,$(SHOOT_SETS),$(s)-seed$(SEED))" \
-	  DROP_ARGS="$(DROP_ARGS) --seed $(SEED)"
+	$(call CHECK_CELLS,$(SEED_DIR),$(foreach s,$(SHOOT_SETS),$(s)-seed$(SEED)),make seed-check \
+	  SEED=$(SEED)$(if $(QUICK), QUICK=$(QUICK)),DROP_ARGS="$(DROP_ARGS) --seed $(SEED)")
 
 # The cells and the goals on frames from distributions the public sets do not cover
 # (ccd/MEASUREMENTS.md, "Other distributions"), each drawn by gen_frames.py with SEED:
@@ -190,9 +198,8 @@ distribution-check: deps build
 	$(foreach d,$(DISTRIBUTIONS),$(PYTHON) $(SHARED_DIR)/bench/gen_frames.py --seed $(SEED) \
 	  $(DISTRIBUTION_FLAGS_$(d)) > $(DIST_DIR)/frames/$(d).json.partial && \
 	  mv $(DIST_DIR)/frames/$(d).json.partial $(DIST_DIR)/frames/$(d).json &&) true
-	$(call START_RUN,$(DIST_DIR)/results,make distribution-check SEED=$(SEED)$(if $(QUICK), QUICK=$(QUICK)))
-	$(MAKE) --no-print-directory cells run-cells merge goals RESULTS_DIR=$(DIST_DIR)/results \
-	  FRAMES_DIR=$(DIST_DIR)/frames SHOOT_SETS="$(DISTRIBUTIONS)" DROP_MODELS=
+	$(call CHECK_CELLS,$(DIST_DIR),$(DISTRIBUTIONS),make distribution-check \
+	  SEED=$(SEED)$(if $(QUICK), QUICK=$(QUICK)),DROP_MODELS=)
 
 # The shoot-1 driver of the RSS-CA and baselines issues: every method on the torus knot
 # and the golf ball, with the RSS-CA issue's targets against what it measured.
