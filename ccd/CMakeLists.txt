@@ -9,6 +9,7 @@ add_library(ccd
   src/rss_distance.cpp
   src/bvh_build.cpp
   src/node_pair_bound.cpp
+  src/origin_support.cpp
   src/distance_query.cpp
   src/front_list.cpp
   src/motion_bound.cpp

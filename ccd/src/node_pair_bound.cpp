@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "origin_support.h"
+
 namespace ccd {
 
 PlacedNode::PlacedNode(const RssNode& n, const Pose* pose)
@@ -22,22 +24,28 @@ void PlacedNode::place_axes() {
   has_axes_ = true;
 }
 
-double PlacedNode::origin_reach(const Vec3& origin, const Vec3& u) {
+double PlacedNode::origin_reach(const Vec3& origin, const Vec3& u, OriginSupport* support, double search_within) {
   if (has_origin_reach_) return origin_reach_;
   has_origin_reach_ = true;
   const double rho = node_->radius_bound;
   if (!node_->hugs_origin_ball()) return origin_reach_ = rho;  // the ball alone: no cut worth its cost
-  // The node lies in the ball |x - origin| <= rho (rho = radius_bound holds its vertices, so
-  // its triangles) and in its volume's box: |e_i.(x - c)| <= h_i + r, |n.(x - c)| <= r. Along
-  // u the ball reaches rho; where its farthest point lies beyond a face's plane m.(x - origin)
-  // = delta, the ball cut by that face reaches only as far as the disk the plane cuts from it
-  // (centre origin + delta m, radius sqrt(rho^2 - delta^2)): delta m.u + that radius times
-  // |u - (m.u) m|. The least of these and the volume's own reach bounds the node's.
-  const Mat3& e = axes();
-  const double r = node_->radius;
-  const double half_length[2] = {0.5 * node_->length[0], 0.5 * node_->length[1]};
+  double reach = origin_ball_reach(*node_, axes(), center_ - origin, u);
+  // Cut by its box the ball still reaches about as far: the node's surface passes through
+  // the line, and only its vertices say how far it reaches.
+  if (support != nullptr && reach >= rho - search_within) reach = std::min(reach, support->of(*node_));
+  return origin_reach_ = reach;
+}
+
+double origin_ball_reach(const RssNode& n, const Mat3& e, const Vec3& from_origin, const Vec3& u) {
+  // Along u the ball reaches rho; where its farthest point lies beyond a face's plane
+  // m.(x - origin) = delta, the ball cut by that face reaches only as far as the disk the
+  // plane cuts from it (centre origin + delta m, radius sqrt(rho^2 - delta^2)): delta m.u +
+  // that radius times |u - (m.u) m|. The least of these and the volume's own reach bounds
+  // the node's.
+  const double rho = n.radius_bound;
+  const double r = n.radius;
+  const double half_length[2] = {0.5 * n.length[0], 0.5 * n.length[1]};
   const double half_box[3] = {half_length[0] + r, half_length[1] + r, r};
-  const Vec3 from_origin = center_ - origin;
   const double along[3] = {e.col(0).dot(u), e.col(1).dot(u), e.col(2).dot(u)};
   double reach = std::min(rho, u.dot(from_origin) + half_length[0] * std::abs(along[0]) +
                                    half_length[1] * std::abs(along[1]) + r);
@@ -49,7 +57,7 @@ double PlacedNode::origin_reach(const Vec3& origin, const Vec3& u) {
         reach = std::min(reach, delta * m_u + std::sqrt(std::max(0.0, (rho * rho - delta * delta) * (1.0 - m_u * m_u))));
     }
   }
-  return origin_reach_ = reach;
+  return reach;
 }
 
 NodePairBound node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, double cutoff, bool exact,
@@ -121,7 +129,8 @@ NodePairBound node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, 
     // there each node reaches no farther than its origin ball cut by its box. Of two curved
     // caps, the flat volumes overlap where the balls' cuts leave a gap.
     const Vec3& u = origin_line->direction;
-    const double reach_a_o = a.origin_reach(a_to_b.translation, u), reach_b_o = b.origin_reach(Vec3::Zero(), -u);
+    const double reach_a_o = a.origin_reach(a_to_b.translation, u, origin_line->moving_support, cutoff);
+    const double reach_b_o = b.origin_reach(Vec3::Zero(), -u, origin_line->fixed_support, cutoff);
     const double gap = origin_line->length - reach_a_o - reach_b_o;
     if (gap > best_gap) {
       best_gap = gap;

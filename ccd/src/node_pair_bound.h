@@ -15,6 +15,8 @@
 
 namespace ccd {
 
+class OriginSupport;  // origin_support.h
+
 // A node in the fixed model's frame at the time looked at: what the pair bound needs of it,
 // placed once for every pair it is in (RSS-CA-ToC's split pairs the node it keeps with both
 // children of the other). The axes, the dearer part, only when a pair needs them.
@@ -31,11 +33,14 @@ class PlacedNode {
     return axes_;
   }
   // How far the node reaches along unit axis u from its model origin (placed at `origin`),
-  // by the ball of radius radius_bound about that origin cut by its volume's box (ccd/README.md,
-  // "The origin line"); the ball alone, radius_bound, when the node does not hug it
-  // (RssNode::hugs_origin_ball). Computed once: a node is placed for one time, whose origin
-  // line is the same for every pair.
-  double origin_reach(const Vec3& origin, const Vec3& u);
+  // by the ball of radius radius_bound about that origin cut by its volume's box
+  // (origin_ball_reach); the ball alone, radius_bound, when the node does not hug it
+  // (RssNode::hugs_origin_ball). Where the cut ball reaches within `search_within` (the
+  // split distance of the pair asking) of the ball's radius, so that it could not keep the
+  // pair from being split, also by its vertices' exact support (`support`, along u in its
+  // model's frame; null: none). Computed once, for the first pair that asks: a node is placed
+  // for one time, whose origin line is the same for every pair.
+  double origin_reach(const Vec3& origin, const Vec3& u, OriginSupport* support, double search_within);
 
  private:
   void place_axes();
@@ -50,11 +55,22 @@ class PlacedNode {
 };
 
 // The line through the two models' origins at one time, from the moving one's towards the
-// fixed one's: unit direction and the origins' distance.
+// fixed one's: unit direction and the origins' distance. At a time the search descends from
+// the root pair, also the exact supports of the two models' nodes along it (the moving
+// model's along `direction`, the fixed one's along its opposite; PlacedNode::origin_reach).
 struct OriginLine {
   Vec3 direction;
   double length;
+  OriginSupport* moving_support = nullptr;
+  OriginSupport* fixed_support = nullptr;
 };
+
+// How far node `n` reaches along unit axis u from its model origin, by the ball of radius
+// radius_bound about that origin (which holds its vertices, so its triangles) cut by its
+// volume's box: |e_i.(x - c)| <= h_i + r along its rectangle's axes, |normal.(x - c)| <= r
+// (ccd/README.md, "The origin line"). `axes` (columns e0, e1, normal) and `from_origin`
+// (its centre minus the origin) in one frame with u.
+double origin_ball_reach(const RssNode& n, const Mat3& axes, const Vec3& from_origin, const Vec3& u);
 
 // PQP's measure of which of a pair's two volumes to split, the larger: its rectangle's
 // length and width plus its diameter (in single precision, as stored). RSS-CA's distance

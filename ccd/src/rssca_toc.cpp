@@ -7,6 +7,7 @@
 
 #include "ccd/method_settings.h"
 #include "node_pair_bound.h"
+#include "origin_support.h"
 
 namespace ccd {
 
@@ -19,6 +20,7 @@ RssCaTocOptions rssca_toc_options(const MethodSettings& settings) {
     else if (key == "center_bound") o.center_bound = setting_switch(m, key, value);
     else if (key == "long_axes") o.long_axes = setting_switch(m, key, value);
     else if (key == "origin_line") o.origin_line = setting_switch(m, key, value);
+    else if (key == "origin_support") o.origin_support = setting_switch(m, key, value);
     else if (key == "exact_rss") o.exact_rss = setting_switch(m, key, value);
     else if (key == "plane_bound") o.plane_bound = setting_switch(m, key, value);
     else if (key == "leaf_vertices") o.leaf_vertices = setting_switch(m, key, value);
@@ -39,7 +41,8 @@ RssCaTocOptions rssca_toc_options(const MethodSettings& settings) {
 RssCaToc::RssCaToc(const Mesh& moving, const Mesh& fixed, const RssCaTocOptions& options)
     : moving_(std::make_shared<RssBvh>(moving, options.bvh)),
       fixed_(&moving == &fixed ? moving_ : std::make_shared<RssBvh>(fixed, options.bvh)),
-      options_(options) {
+      options_(options),
+      supports_(2) {
   // Each waiting pair costs its heap entry and, at most, a quarter of a front entry of the
   // features query (which starts from the root when more would be needed); never less
   // than the floor.
@@ -58,6 +61,7 @@ RssCaToc::~RssCaToc() = default;
 std::size_t RssCaToc::memory_bytes() const {
   return moving_->memory_bytes() + queue_.capacity() * sizeof(TimedPair) + stack_.capacity() * sizeof(EvaluatedPair) +
          placed_.capacity() * sizeof(PlacedNode) +
+         supports_[0].memory_bytes() + supports_[1].memory_bytes() +
          (start_front_.capacity() + unused_front_.capacity()) * sizeof(FrontNode);
 }
 

@@ -9,6 +9,7 @@
 #include "ccd/motion_bound.h"
 #include "ccd/rssca_toc.h"
 #include "node_pair_bound.h"
+#include "origin_support.h"
 #include "round_up.h"
 
 namespace ccd {
@@ -28,11 +29,11 @@ class TocSearch {
 
   TocSearch(const RssBvh& moving, const RssBvh& fixed, const RssCaTocOptions& options, const LinearMotion& motion,
             double threshold, std::vector<TimedPair>& queue, std::size_t max_waiting, std::vector<Evaluated>& stack,
-            std::vector<PlacedNode>& placed, CcdResult& result)
+            std::vector<PlacedNode>& placed, std::vector<OriginSupport>& supports, CcdResult& result)
       : a_(moving), b_(fixed), options_(options), poses_(motion),
         velocity_{motion.linear_velocity(), motion.angular_velocity()}, threshold_(threshold),
         clearance_(options.contact_margin * threshold), queue_(queue), max_waiting_(max_waiting), stack_(stack),
-        placed_(placed), result_(result) {}
+        placed_(placed), supports_(supports), result_(result) {}
 
   // The earliest time at which a triangle pair is within the threshold, every pair having
   // kept the clearance before it; false when there is none in [0, 1] (or the search gave up).
@@ -48,6 +49,7 @@ class TocSearch {
       pose_ = poses_.at(now_);
       origin_line_.length = pose_.translation.norm();  // the fixed model's origin is its frame's
       origin_line_.direction = origin_line_.length > 0.0 ? Vec3(-pose_.translation / origin_line_.length) : Vec3::Zero();
+      search_supports(next.a == 0 && next.b == 0);
       // Every pair below `next` is looked at now, at next.time: the earliest of all. Depth
       // first, the nearer child first, so a contact below is reached early.
       stack_.clear();
@@ -127,6 +129,21 @@ class TocSearch {
   }
 
  private:
+  // The nodes' exact supports along the origin line, searched only at a time the search
+  // descends from the root pair (the first, and after a restart): there every pair about
+  // the line is split from the root down, each node reaching its ball's full radius, and a
+  // search over one tree at a time costs less than the pairs it spares. Later times start
+  // from small pairs, which the searches would cost more than they save.
+  void search_supports(bool from_root) {
+    const bool search = from_root && options_.origin_line && options_.origin_support && origin_line_.length > 0.0;
+    origin_line_.moving_support = search ? &supports_[0] : nullptr;
+    origin_line_.fixed_support = search ? &supports_[1] : nullptr;
+    if (!search) return;
+    // The moving model's vertices x reach u.(R x) from its origin: along R^T u in its frame.
+    supports_[0].reset(a_, pose_.rotation.transpose() * origin_line_.direction);
+    supports_[1].reset(b_, -origin_line_.direction);
+  }
+
   // Every waiting pair is clear until its time, none earlier than the heap's top, so the
   // root pair at that time covers them all (ccd/README.md, "The heap's memory and its
   // cap"): the heap drops to one pair, once per time (again at the same time it would only
@@ -320,6 +337,7 @@ class TocSearch {
   const std::size_t max_waiting_;
   std::vector<Evaluated>& stack_;
   std::vector<PlacedNode>& placed_;
+  std::vector<OriginSupport>& supports_;
   CcdResult& result_;
   double now_ = 0.0;
   double restarted_at_ = -1.0;
@@ -341,7 +359,8 @@ CcdResult RssCaToc::query(const CcdQuery& query) {
     start = sphere_reach_time(motion.start.translation - fixed_->sphere_center(), motion.linear_velocity(), reach);
     if (start > 1.0) return result;
   }
-  TocSearch search(*moving_, *fixed_, options_, motion, query.threshold, queue_, max_waiting_, stack_, placed_, result);
+  TocSearch search(*moving_, *fixed_, options_, motion, query.threshold, queue_, max_waiting_, stack_, placed_, supports_,
+                   result);
   double toc = 1.0;
   TocSearch::Contact contact;
   if (!search.run(start, &toc, &contact)) return result;

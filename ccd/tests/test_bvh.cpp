@@ -15,6 +15,7 @@
 #include "ccd/triangle_distance.h"
 #include "test_support.h"
 #include "../src/node_pair_bound.h"  // internal: the slab bounds of the searches
+#include "../src/origin_support.h"   // internal: the exact supports along the origin line
 #include "../src/round_up.h"         // internal: rounding to the stored single precision
 
 using namespace ccd_test;
@@ -694,6 +695,88 @@ TEST(NodePairBound, OriginLineIsASlabBelowTheExactDistance) {
   }
   EXPECT_GT(separated, 300);
   EXPECT_GT(wider, 100) << "the origin line never separated more than the other axes";
+}
+
+// The greatest u.x over the vertices below node i: what OriginSupport must find.
+double brute_support(const RssBvh& bvh, const TreeWalk& w, std::int32_t i, const Vec3& u) {
+  double best = -INFINITY;
+  for (const std::int32_t s : w.slots[i])
+    for (const std::int32_t v : bvh.slot_triangle(s)) best = std::max(best, u.dot(bvh.vertex(v)));
+  return best;
+}
+
+TEST(OriginSupport, IsTheGreatestReachOfANodesVertices) {
+  // Every node asked, in any order, for many directions: exactly the greatest u.x over its
+  // vertices (the search skips only children that cannot reach farther), never a value
+  // left from an earlier direction, on a bumpy sphere (nodes that hug their ball, the
+  // search's case) and on a soup (nodes that do not).
+  for (const Mesh& m : {sphere_mesh(10.0, 24, 32, 0.05), random_triangle_soup(400, 5.0, 1.0, 11)}) {
+    const RssBvh bvh(m);
+    const TreeWalk w = walk(bvh);
+    const auto nodes = static_cast<std::int32_t>(bvh.nodes().size());
+    std::mt19937 rng(707);
+    ccd::OriginSupport support;
+    for (int d = 0; d < 200; ++d) {
+      const Vec3 u = random_unit_vector(rng);
+      support.reset(bvh, u);
+      // Some directions ask every node from the root down (each answer remembered before
+      // its parent asks), others a few nodes at random, deepest first.
+      const int asked = d % 4 == 0 ? nodes : 8;
+      for (int k = 0; k < asked; ++k) {
+        const std::int32_t i = d % 4 == 0 ? k : std::uniform_int_distribution<std::int32_t>(0, nodes - 1)(rng);
+        ASSERT_EQ(support.of(bvh.node(i)), brute_support(bvh, w, i, u)) << "direction " << d << ", node " << i;
+      }
+    }
+  }
+}
+
+TEST(NodePairBound, OriginSupportKeepsTheOriginLineASlabAndWidensIt) {
+  // The origin line with each node's exact support along it, where the cut ball reaches
+  // within the pair's split distance of the ball: never narrower than with the cut balls
+  // alone, still a true slab below the exact distance, and, between two bumpy spheres
+  // about where their bounding spheres touch (or a little past it), often wider.
+  const Mesh m = sphere_mesh(10.0, 24, 32, 0.05);
+  const RssBvh a(m), b(m);
+  const TreeWalk wa = walk(a), wb = walk(b);
+  std::mt19937 rng(808);
+  std::uniform_real_distribution<double> gap(-0.2, 0.1);
+  auto any_node = [&](const RssBvh& bvh) {
+    return std::uniform_int_distribution<std::int32_t>(0, static_cast<std::int32_t>(bvh.nodes().size()) - 1)(rng);
+  };
+  // A node whose bounding sphere comes within a unit of `near`.
+  auto node_near = [&](const RssBvh& bvh, const Pose& place, const Vec3& near) {
+    std::int32_t i = any_node(bvh);
+    for (int tries = 0; tries < 200; ++tries, i = any_node(bvh)) {
+      const ccd::RssNode& n = bvh.node(i);
+      if ((place.apply(Vec3(n.center[0], n.center[1], n.center[2])) - near).norm() < n.sphere_radius() + 1.0) break;
+    }
+    return i;
+  };
+  ccd::OriginSupport support_a, support_b;
+  int separated = 0, wider = 0;
+  for (int i = 0; i < 3000; ++i) {
+    SCOPED_TRACE("case " + std::to_string(i));
+    Pose pose = random_pose(rng, 1.0);
+    pose.translation = random_unit_vector(rng) * (a.origin_sphere_radius() + b.origin_sphere_radius() + gap(rng));
+    const Vec3 u = -pose.translation.normalized();
+    support_a.reset(a, pose.rotation.transpose() * u);
+    support_b.reset(b, -u);
+    const ccd::OriginLine cut{u, pose.translation.norm()};
+    const ccd::OriginLine exact{u, pose.translation.norm(), &support_a, &support_b};
+    // Half the pairs about the line, where the two come close, the others anywhere: the
+    // bound must hold for them too.
+    const Vec3 contact = 0.5 * pose.translation;
+    const std::int32_t ia = i % 2 == 0 ? node_near(a, pose, contact) : any_node(a);
+    const std::int32_t ib = i % 2 == 0 ? node_near(b, Pose(), contact) : any_node(b);
+    const double split_distance = 0.01 * (a.node(ia).sphere_radius() + b.node(ib).sphere_radius());
+    ccd::PlacedNode pa(a.node(ia), &pose), pb(b.node(ib), nullptr);
+    const ccd::SlabBound without = ccd::node_pair_bound(pa, pb, pose, split_distance, false, true, &cut).slab;
+    ccd::PlacedNode qa(a.node(ia), &pose), qb(b.node(ib), nullptr);  // placed again: reaches are kept a placement
+    const ccd::SlabBound with = ccd::node_pair_bound(qa, qb, pose, split_distance, false, true, &exact).slab;
+    expect_added_axis_holds(without, with, a, wa, ia, pose, b, wb, ib, &separated, &wider);
+  }
+  EXPECT_GT(separated, 1000);
+  EXPECT_GT(wider, 100) << "the exact supports never widened the origin line";
 }
 
 // ---------------------------------------------------------------- RSS-CA-ToC's leaf bound

@@ -374,6 +374,21 @@ TEST_P(CcdMethodTest, GrazingMotionsAroundTheThreshold) {
   }
 }
 
+TEST_P(CcdMethodTest, BumpySpheresAsGolfBalls) {
+  // Two round models whose vertices fall short of their bounding spheres between them and
+  // in their dimples: RSS-CA-ToC's origin line with its exact supports (origin_support.h)
+  // decides most pairs at the bounding spheres' first contact. Shot at each other, then
+  // passing within 0.3 to 1.6 thresholds.
+  const Mesh ball = normalized(sphere_mesh(1.0, 14, 20, 0.03));  // 560 triangles
+  const Tally shot = run_and_check(GetParam(), ball, ball, shoot_queries(13, 40));
+  log_tally("bumpy sphere against itself", shot);
+  EXPECT_GT(shot.contacts, 10);
+  const Tally grazing = run_and_check(GetParam(), ball, ball, grazing_queries(CulledDistance(ball, ball), 73, 16));
+  log_tally("grazing, bumpy spheres", grazing);
+  EXPECT_GT(grazing.contacts, 2);
+  EXPECT_GT(grazing.clean_misses + grazing.band_misses, 2);
+}
+
 // ---------------------------------------------------------------- each technique off
 
 class TechniqueOff : public ::testing::TestWithParam<MethodUnderTest> {};
@@ -448,6 +463,9 @@ std::vector<MethodUnderTest> technique_variants() {
   t.origin_line = !t.origin_line;
   v.push_back(rssca_toc_with("toc_origin_line_switched", t));
   t = {};
+  t.origin_support = false;
+  v.push_back(rssca_toc_with("toc_no_origin_support", t));
+  t = {};
   t.split_by_reach = false;
   v.push_back(rssca_toc_with("toc_no_split_by_reach", t));
   t = {};
@@ -480,7 +498,7 @@ std::vector<MethodUnderTest> technique_variants() {
   v.push_back(rssca_toc_with("toc_longest_axis_hierarchy", t));
   t = {};
   t.sphere_stage = t.directional = t.center_bound = t.exact_rss = t.plane_bound = t.step_aging = false;
-  t.leaf_vertices = t.split_by_reach = t.long_axes = t.origin_line = false;
+  t.leaf_vertices = t.split_by_reach = t.long_axes = t.origin_line = t.origin_support = false;
   t.bvh.split = ccd::BvhOptions::Split::longest_axis;
   v.push_back(rssca_toc_with("toc_everything_off", t));
   return v;
@@ -822,6 +840,7 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
                                                     {"center_bound", "false"},
                                                     {"long_axes", "off"},
                                                     {"origin_line", "on"},
+                                                    {"origin_support", "off"},
                                                     {"exact_rss", "on"},
                                                     {"plane_bound", "off"},
                                                     {"leaf_vertices", "off"},
@@ -839,6 +858,7 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
   EXPECT_FALSE(o.center_bound);
   EXPECT_FALSE(o.long_axes);
   EXPECT_TRUE(o.origin_line);
+  EXPECT_FALSE(o.origin_support);
   EXPECT_TRUE(o.exact_rss);
   EXPECT_FALSE(o.plane_bound);
   EXPECT_FALSE(o.leaf_vertices);

@@ -21,7 +21,8 @@
 
 namespace ccd {
 
-class PlacedNode;  // node_pair_bound.h
+class PlacedNode;     // node_pair_bound.h
+class OriginSupport;  // origin_support.h
 
 // Every addition over RSS-CA can be switched off, for the ablation.
 struct RssCaTocOptions {
@@ -32,6 +33,11 @@ struct RssCaTocOptions {
   // A close node pair of which a node hugs its ball about the model origin: also the line
   // through the two origins, each node cut by that ball (ccd/README.md, "The origin line").
   bool origin_line = true;
+  // With the origin line, at a time the search descends from the root pair: a node whose
+  // cut ball reaches about as far as its ball (within the pair's split distance) reaches
+  // only as far as its vertices' exact support, searched over its subtree (origin_support.h;
+  // ccd/README.md, "The exact supports along the origin line").
+  bool origin_support = true;
   bool exact_rss = false;      // the exact RSS distance where the cheap bounds would split a pair
   bool plane_bound = true;     // a close triangle pair's planes as separating axes before its exact distance
   bool leaf_vertices = true;   // a close pair with a leaf: the leaf's vertices along the other node's normal
@@ -66,8 +72,9 @@ struct RssCaTocOptions {
 };
 
 // Reads "key=value" settings (stage1, directional, center_bound, long_axes, origin_line,
-// exact_rss, plane_bound, leaf_vertices, split_by_reach, step_aging, split_ratio,
-// contact_margin, max_evaluations, memory_budget, memory_floor, leaf_size, hierarchy_split);
+// origin_support, exact_rss, plane_bound, leaf_vertices, split_by_reach, step_aging,
+// split_ratio, contact_margin, max_evaluations, memory_budget, memory_floor, leaf_size,
+// hierarchy_split);
 // throws std::invalid_argument naming an unknown key or a bad value.
 RssCaTocOptions rssca_toc_options(const MethodSettings& settings);
 
@@ -120,6 +127,7 @@ class RssCaToc final : public CcdMethod {
   std::size_t max_waiting_ = 0;   // pairs the heap may hold, from options_.memory_budget
   std::vector<EvaluatedPair> stack_;  // pairs looked at within one time
   std::vector<PlacedNode> placed_;    // the nodes of the stack's pairs, placed at that time
+  std::vector<OriginSupport> supports_;  // the moving and the fixed model's, along the origin line
   // The closest-features query at the contact time: where it starts, and its stopping
   // front, which it is told not to keep (always empty).
   FrontList start_front_, unused_front_;

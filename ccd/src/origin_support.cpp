@@ -1,0 +1,70 @@
+#include "origin_support.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "node_pair_bound.h"
+
+namespace ccd {
+
+void OriginSupport::reset(const RssBvh& bvh, const Vec3& u) {
+  bvh_ = &bvh;
+  u_ = u;
+  used_ = 0;
+  if (++direction_ == 0) {  // wrapped: entries of an old direction could pass for current
+    for (Entry& e : table_) e.direction = 0;
+    direction_ = 1;
+  }
+}
+
+double OriginSupport::of(std::int32_t node) {
+  if (table_.empty()) grow();
+  if (const Entry* e = find(node); e->direction == direction_) return e->support;
+  const double support = search(node);  // may grow the table: find the slot after
+  if (2 * (used_ + 1) > table_.size()) grow();
+  *find(node) = {node, direction_, support};
+  ++used_;
+  return support;
+}
+
+double OriginSupport::search(std::int32_t node) {
+  const RssNode& n = bvh_->node(node);
+  if (n.is_leaf()) return leaf_support(n);
+  // A child's reach: a leaf's support itself (a few vertices cost less than its cut ball),
+  // an internal node's cut ball. The farther first; the other is searched only if it
+  // reaches past the support found.
+  const std::int32_t c = n.first();
+  const RssNode* child[2] = {&bvh_->node(c), &bvh_->node(c + 1)};
+  auto reach_of = [&](const RssNode& k) {
+    return k.is_leaf() ? leaf_support(k) : origin_ball_reach(k, k.axes(), Vec3(k.center[0], k.center[1], k.center[2]), u_);
+  };
+  const double reach[2] = {reach_of(*child[0]), reach_of(*child[1])};
+  auto support_of = [&](int k) { return child[k]->is_leaf() ? reach[k] : of(c + k); };
+  const int first = reach[0] >= reach[1] ? 0 : 1, second = 1 - first;
+  double support = support_of(first);
+  if (reach[second] > support) support = std::max(support, support_of(second));
+  return support;
+}
+
+double OriginSupport::leaf_support(const RssNode& leaf) const {
+  double support = -INFINITY;
+  for (std::int32_t s = leaf.first(); s < leaf.first() + leaf.count(); ++s)
+    for (const std::int32_t v : bvh_->slot_triangle(s)) support = std::max(support, u_.dot(bvh_->vertex(v)));
+  return support;
+}
+
+OriginSupport::Entry* OriginSupport::find(std::int32_t node) {
+  const std::size_t mask = table_.size() - 1;
+  for (std::size_t i = static_cast<std::size_t>(node) * 2654435761u & mask;; i = (i + 1) & mask)
+    if (table_[i].direction != direction_ || table_[i].node == node) return &table_[i];
+}
+
+void OriginSupport::grow() {
+  std::vector<Entry> old;
+  old.swap(table_);
+  table_.assign(std::max<std::size_t>(64, 2 * old.size()), Entry{0, 0, 0.0});
+  for (const Entry& e : old)
+    if (e.direction == direction_) *find(e.node) = e;
+}
+
+}  // namespace ccd
