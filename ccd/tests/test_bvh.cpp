@@ -651,6 +651,20 @@ TEST(NodePairBound, LongAxesAreASlabBelowTheExactDistance) {
   EXPECT_GT(wider, 1000) << "the seventh axis never separated more than the six";
 }
 
+// A node of `bvh` (placed by `place`) with a bounding sphere of radius below `max_radius`
+// that comes within a unit of `near`, drawn at random; after 200 draws, the last drawn.
+std::int32_t node_near(const RssBvh& bvh, const Pose& place, const Vec3& near, double max_radius, std::mt19937& rng) {
+  std::uniform_int_distribution<std::int32_t> any(0, static_cast<std::int32_t>(bvh.nodes().size()) - 1);
+  std::int32_t i = any(rng);
+  for (int tries = 0; tries < 200; ++tries, i = any(rng)) {
+    const ccd::RssNode& n = bvh.node(i);
+    if (n.sphere_radius() < max_radius &&
+        (place.apply(Vec3(n.center[0], n.center[1], n.center[2])) - near).norm() < n.sphere_radius() + 1.0)
+      break;
+  }
+  return i;
+}
+
 TEST(NodePairBound, OriginLineIsASlabBelowTheExactDistance) {
   // The line through the two models' origins, each node cut by its ball about its origin:
   // never above the exact distance of the two nodes' triangles, a true slab, and, between
@@ -665,21 +679,6 @@ TEST(NodePairBound, OriginLineIsASlabBelowTheExactDistance) {
   EXPECT_GT(hugging, static_cast<int>(a.nodes().size()) / 4) << "a round model's nodes should hug their origin ball";
   std::mt19937 rng(606);
   std::uniform_real_distribution<double> gap(-0.3, 0.2);
-  auto any_node = [&](const RssBvh& bvh) {
-    return std::uniform_int_distribution<std::int32_t>(0, static_cast<std::int32_t>(bvh.nodes().size()) - 1)(rng);
-  };
-  // A node of at most a few units whose bounding sphere comes within a unit of `near`,
-  // where the models come close.
-  auto node_near = [&](const RssBvh& bvh, const Pose& place, const Vec3& near) {
-    std::int32_t i = any_node(bvh);
-    for (int tries = 0; tries < 200; ++tries, i = any_node(bvh)) {
-      const ccd::RssNode& n = bvh.node(i);
-      if (n.sphere_radius() < 4.0 &&
-          (place.apply(Vec3(n.center[0], n.center[1], n.center[2])) - near).norm() < n.sphere_radius() + 1.0)
-        break;
-    }
-    return i;
-  };
   int separated = 0, wider = 0;
   for (int i = 0; i < 3000; ++i) {
     SCOPED_TRACE("case " + std::to_string(i));
@@ -687,7 +686,8 @@ TEST(NodePairBound, OriginLineIsASlabBelowTheExactDistance) {
     pose.translation = random_vector(rng, 1.0).normalized() * (2.0 * b.origin_sphere_radius() + gap(rng));
     const ccd::OriginLine line{-pose.translation.normalized(), pose.translation.norm()};
     const Vec3 contact = 0.5 * pose.translation;
-    const std::int32_t ia = node_near(a, pose, contact), ib = node_near(b, Pose(), contact);
+    // Nodes of at most a few units, where the models come close.
+    const std::int32_t ia = node_near(a, pose, contact, 4.0, rng), ib = node_near(b, Pose(), contact, 4.0, rng);
     ccd::PlacedNode pa(a.node(ia), &pose), pb(b.node(ib), nullptr);
     const ccd::SlabBound without = ccd::node_pair_bound(pa, pb, pose, INFINITY, false, true).slab;
     const ccd::SlabBound bound = ccd::node_pair_bound(pa, pb, pose, INFINITY, false, true, &line).slab;
@@ -743,15 +743,6 @@ TEST(NodePairBound, OriginSupportKeepsTheOriginLineASlabAndWidensIt) {
   auto any_node = [&](const RssBvh& bvh) {
     return std::uniform_int_distribution<std::int32_t>(0, static_cast<std::int32_t>(bvh.nodes().size()) - 1)(rng);
   };
-  // A node whose bounding sphere comes within a unit of `near`.
-  auto node_near = [&](const RssBvh& bvh, const Pose& place, const Vec3& near) {
-    std::int32_t i = any_node(bvh);
-    for (int tries = 0; tries < 200; ++tries, i = any_node(bvh)) {
-      const ccd::RssNode& n = bvh.node(i);
-      if ((place.apply(Vec3(n.center[0], n.center[1], n.center[2])) - near).norm() < n.sphere_radius() + 1.0) break;
-    }
-    return i;
-  };
   ccd::OriginSupport support_a, support_b;
   int separated = 0, wider = 0;
   for (int i = 0; i < 3000; ++i) {
@@ -766,8 +757,8 @@ TEST(NodePairBound, OriginSupportKeepsTheOriginLineASlabAndWidensIt) {
     // Half the pairs about the line, where the two come close, the others anywhere: the
     // bound must hold for them too.
     const Vec3 contact = 0.5 * pose.translation;
-    const std::int32_t ia = i % 2 == 0 ? node_near(a, pose, contact) : any_node(a);
-    const std::int32_t ib = i % 2 == 0 ? node_near(b, Pose(), contact) : any_node(b);
+    const std::int32_t ia = i % 2 == 0 ? node_near(a, pose, contact, INFINITY, rng) : any_node(a);
+    const std::int32_t ib = i % 2 == 0 ? node_near(b, Pose(), contact, INFINITY, rng) : any_node(b);
     const double split_distance = 0.01 * (a.node(ia).sphere_radius() + b.node(ib).sphere_radius());
     ccd::PlacedNode pa(a.node(ia), &pose), pb(b.node(ib), nullptr);
     const ccd::SlabBound without = ccd::node_pair_bound(pa, pb, pose, split_distance, false, true, &cut).slab;
