@@ -48,6 +48,11 @@ SHOOT_FRAMES ?= $(FRAMES_DIR)/$(firstword $(SHOOT_SETS)).json
 DROP_SKIP_METHODS ?= fcl
 # FCL's public path (0.1 to 4 s a query) runs only this many frames of the shoot sets after the first.
 FCL_EXTRA_FRAMES ?= 10
+# The methods of the tightest ratio target (0.5 x the FAST-like's), timed in one line of each
+# model and frame set, ROUNDS rounds each in a random order, so that a slow spell of the
+# machine falls on both (README.md, "Cells").
+TIMED_TOGETHER ?= rssca-toc,fast
+ROUNDS ?= 5
 # How the cells run (README.md, "Cells"): serial, parallel (GNU parallel, PARALLEL_ARGS passed
 # through), or slurm (writes a job-array script over cells.txt).
 RUN_WITH ?= serial
@@ -148,12 +153,14 @@ finish:
 
 # The shoot and drop scenarios as independent commands (experiments/runners/plan_cells.py):
 # RESULTS_DIR/untimed.txt (the FAST-like's decomposition, references, drop simulations),
-# cells.txt (one timed (scenario, frame set, model, method) cell a line), cells.csv, methods.csv.
+# cells.txt (one timed (scenario, frame set, model, method) cell a line, TIMED_TOGETHER's in
+# one line), cells.csv, methods.csv.
 cells: build
 	$(PYTHON) experiments/runners/plan_cells.py --results-dir $(RESULTS_DIR) --build-dir $(BUILD_DIR) \
 	  --models-dir $(MODELS_DIR) --frames-dir $(FRAMES_DIR) --shoot-sets "$(SHOOT_SETS)" --models $(MODELS) \
 	  --drop-models "$(DROP_MODELS)" --drop-skip-methods "$(DROP_SKIP_METHODS)" --drop-args "$(DROP_ARGS)" \
-	  --fcl-extra-frames $(FCL_EXTRA_FRAMES) --min-time $(MIN_TIME) $(if $(FRAMES_LIMIT),--limit $(FRAMES_LIMIT))
+	  --fcl-extra-frames $(FCL_EXTRA_FRAMES) --min-time $(MIN_TIME) $(if $(FRAMES_LIMIT),--limit $(FRAMES_LIMIT)) \
+	  --together "$(TIMED_TOGETHER)" --rounds $(ROUNDS)
 
 # Runs what `make cells` planned: the untimed commands, then the timed cells (RUN_WITH).
 run-cells:

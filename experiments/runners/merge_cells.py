@@ -3,8 +3,9 @@
 the canonical results, in the order of RESULTS_DIR/cells.csv (`make merge`):
   shoot.csv, drop.csv         every cell's per-frame rows (ccd-bench --out), header once
   models.csv                  every cell's row of build time and memory (ccd-bench --models_out)
-  shoot-benchmark.json, drop-benchmark.json   Google Benchmark's output: the first cell's
-                              context, every cell's benchmarks
+  shoot-benchmark.json, drop-benchmark.json   Google Benchmark's output: the first line's
+                              context, every line's benchmarks (a line of methods timed
+                              together writes one file for them)
 The order depends only on the plan, never on which cell finished first, so a serial and a
 parallel run merge into files that differ only in timing columns. Names every missing part
 with the command that writes it. Standard library only.
@@ -63,7 +64,7 @@ def main():
         cells = list(csv.DictReader(f))
     with open(os.path.join(results, "cells.txt")) as f:
         commands = f.read().splitlines()
-    missing = [(c, line) for c, line in zip(cells, commands)
+    missing = [(c, commands[int(c["line"]) - 1]) for c in cells
                if not all(os.path.exists(c[k]) for k in ("rows", "models", "benchmark"))]
     if missing:
         for c, line in missing:
@@ -73,7 +74,7 @@ def main():
     for scenario in dict.fromkeys(c["scenario"] for c in cells):
         mine = [c for c in cells if c["scenario"] == scenario]
         write_whole(os.path.join(results, scenario + ".csv"), join_csv([c["rows"] for c in mine]))
-        write_whole(os.path.join(results, scenario + "-benchmark.json"), join_benchmarks([c["benchmark"] for c in mine]))
+        write_whole(os.path.join(results, scenario + "-benchmark.json"), join_benchmarks(list(dict.fromkeys(c["benchmark"] for c in mine))))
     write_whole(os.path.join(results, "models.csv"), join_csv([c["models"] for c in cells]))
     print(f"merge_cells: {len(cells)} cells into {results}/: "
           + ", ".join(s + ".csv" for s in dict.fromkeys(c["scenario"] for c in cells)) + ", models.csv",

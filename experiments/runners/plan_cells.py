@@ -6,11 +6,15 @@ RESULTS_DIR:
                offline decomposition, each (frame set, model)'s reference answers; no line
                reads or writes what another writes, so they may run in any order and at once
                (run_cells.py checks it);
-  cells.txt    one shell command per line, one per (scenario, frame set, model, method)
-               cell, timed (never two on one core): ccd-bench on that cell alone, writing
-               its own parts into RESULTS_DIR/parts/;
-  cells.csv    the cells in their canonical order (scenario, frame_set, model, method and
-               their part files), which `merge_cells.py` joins in that order;
+  cells.txt    one shell command per line, timed (never two on one core): ccd-bench on one
+               (scenario, frame set, model, method) cell, or on the cells of the methods
+               timed together (--together) of one (scenario, frame set, model), their rounds
+               interleaved (--rounds), so that the ratio of their times is measured in the
+               same spells of the machine; each cell writes its own parts into
+               RESULTS_DIR/parts/;
+  cells.csv    the cells in their canonical order (scenario, frame_set, model, method, their
+               part files and the line of cells.txt that writes them), which
+               `merge_cells.py` joins in that order;
   methods.csv  the registry's methods (`ccd-query --list-methods --csv`).
 Every line of cells.txt needs every line of untimed.txt done first. Commands use paths as
 given (relative to the checkout), so machines that share the checkout can run them.
@@ -19,7 +23,7 @@ Standard library only.
 Usage: plan_cells.py --results-dir R --build-dir B --models-dir M --frames-dir F
                      --shoot-sets "shoot-1 shoot-3" --models a.obj,b.obj --drop-models a.obj
                      [--drop-skip-methods fcl] [--drop-args "--drops 3"] [--limit N]
-                     [--fcl-extra-frames N] [--min-time S]
+                     [--fcl-extra-frames N] [--min-time S] [--together rssca-toc,fast] [--rounds N]
 """
 import argparse
 import csv
@@ -62,6 +66,8 @@ def main():
     ap.add_argument("--fcl-extra-frames", type=int, default=10,
                     help=f"frames of `{SLOW_METHOD}` on the shoot sets after the first")
     ap.add_argument("--min-time", default="1", help="ccd-bench --min_time of each cell")
+    ap.add_argument("--together", default="", help="methods timed in one line, comma-separated")
+    ap.add_argument("--rounds", type=int, default=5, help="ccd-bench --rounds of a line of methods timed together")
     args = ap.parse_args()
 
     r, b = args.results_dir, os.path.join(args.build_dir, "bin")
@@ -71,10 +77,13 @@ def main():
     models = [m for m in args.models.split(",") if m]
     drop_models = [m for m in args.drop_models.split(",") if m]
     drop_skip = {m for m in args.drop_skip_methods.split(",") if m}
-    unknown = sorted(drop_skip - set(methods))
-    if unknown:
-        sys.exit(f"plan_cells: drop methods to skip not in the registry: {', '.join(unknown)} "
-                 f"(known: {', '.join(methods)})")
+    together = [m for m in args.together.split(",") if m]
+    for what, named in (("drop methods to skip", drop_skip), ("methods timed together", set(together))):
+        unknown = sorted(named - set(methods))
+        if unknown:
+            sys.exit(f"plan_cells: {what} not in the registry: {', '.join(unknown)} (known: {', '.join(methods)})")
+    if SLOW_METHOD in together:
+        sys.exit(f"plan_cells: `{SLOW_METHOD}` runs fewer frames than the others and cannot be timed together")
     for s in sets:
         if not os.path.exists(os.path.join(args.frames_dir, s + ".json")):
             sys.exit(f"plan_cells: {os.path.join(args.frames_dir, s + '.json')}: no such frames file")
@@ -107,25 +116,39 @@ def main():
                                    "--frames", frames_of["shoot", s], "--csv",
                                    os.path.join(r, "reference", s, stem(m) + ".csv"), *limit))
 
-    plan = [("shoot", s, m, method) for s in sets for m in models for method in methods]
-    plan += [("drop", "drop-" + stem(m), m, method) for m in drop_models for method in methods
-             if method not in drop_skip]
+    # A line per cell, but the methods timed together share one line of their (scenario,
+    # frame set, model), in the place of the first of them.
+    plan = [("shoot", s, m, methods) for s in sets for m in models]
+    plan += [("drop", "drop-" + stem(m), m, [x for x in methods if x not in drop_skip]) for m in drop_models]
     cells, manifest = [], []
-    for scenario, frame_set, model, method in plan:
-        part = os.path.join(r, "parts", scenario, frame_set, f"{stem(model)}--{method}")
-        frames = args.limit
-        if method == SLOW_METHOD and scenario == "shoot" and frame_set != sets[0]:
-            frames = min(args.fcl_extra_frames, args.limit or args.fcl_extra_frames)
-        settings = ["--set=cache=" + fast_cache] if method == "fast" else []
-        cells.append(making(os.path.dirname(part)) + command(
-            os.path.join(b, "ccd-bench"), "--scenario=" + scenario, "--frames=" + frames_of[scenario, frame_set],
-            "--models_dir=" + args.models_dir, "--models=" + model, "--methods=" + method,
-            "--reference_dir=" + os.path.join(r, "reference"), "--min_time=" + args.min_time,
-            *([f"--limit={frames}"] if frames else []), *settings,
-            "--out=" + part + ".csv", "--models_out=" + part + "-models.csv",
-            "--benchmark_out=" + part + ".json", "--benchmark_out_format=json"))
-        manifest.append({"scenario": scenario, "frame_set": frame_set, "model": model, "method": method,
-                         "rows": part + ".csv", "models": part + "-models.csv", "benchmark": part + ".json"})
+    for scenario, frame_set, model, cell_methods in plan:
+        joined = [x for x in cell_methods if x in together]
+        lines = [joined if len(joined) > 1 and x in joined else [x] for x in cell_methods
+                 if len(joined) < 2 or x not in joined[1:]]
+        folder = os.path.join(r, "parts", scenario, frame_set)
+        parts = {}  # method -> (its line's number, its part, its line's benchmark file)
+        for line in lines:
+            name = os.path.join(folder, f"{stem(model)}--{'+'.join(line)}")
+            part = name if len(line) == 1 else os.path.join(folder, stem(model) + "--{method}")  # ccd-bench's
+            frames = args.limit
+            if line == [SLOW_METHOD] and scenario == "shoot" and frame_set != sets[0]:
+                frames = min(args.fcl_extra_frames, args.limit or args.fcl_extra_frames)
+            settings = ["--set=fast:cache=" + fast_cache] if "fast" in line else []
+            rounds = [f"--rounds={args.rounds}"] if len(line) > 1 else []
+            cells.append(making(folder) + command(
+                os.path.join(b, "ccd-bench"), "--scenario=" + scenario, "--frames=" + frames_of[scenario, frame_set],
+                "--models_dir=" + args.models_dir, "--models=" + model, "--methods=" + ",".join(line),
+                "--reference_dir=" + os.path.join(r, "reference"), "--min_time=" + args.min_time, *rounds,
+                *([f"--limit={frames}"] if frames else []), *settings,
+                "--out=" + part + ".csv", "--models_out=" + part + "-models.csv",
+                "--benchmark_out=" + name + ".json", "--benchmark_out_format=json"))
+            for method in line:
+                parts[method] = (len(cells), part.replace("{method}", method), name + ".json")
+        for method in cell_methods:
+            line, part, benchmark = parts[method]
+            manifest.append({"scenario": scenario, "frame_set": frame_set, "model": model, "method": method,
+                             "rows": part + ".csv", "models": part + "-models.csv", "benchmark": benchmark,
+                             "line": line})
 
     for name, lines in [("untimed.txt", untimed), ("cells.txt", cells)]:
         with open(os.path.join(r, name), "w") as f:

@@ -1,5 +1,6 @@
 """The results checks and the merge on small made-up folders (pytest; `make test` runs it)."""
 import csv
+import json
 import os
 import subprocess
 import sys
@@ -109,21 +110,26 @@ def test_same_answers_sees_a_changed_toc_but_not_a_changed_time(tmp_path):
 
 
 def test_merge_follows_the_plan_and_names_a_missing_cell(tmp_path):
+    """rssca-toc and fast are timed in one line (one benchmark file), fcl between them in a
+    line of its own; the rows keep the plan's order of methods."""
     cells = []
-    for method in ("rssca", "fast"):
+    for method, line in (("rssca-toc", 1), ("fcl", 2), ("fast", 1)):
         part = tmp_path / f"golf--{method}"
+        benchmark = tmp_path / ("golf--rssca-toc+fast.json" if line == 1 else f"golf--{method}.json")
         write_csv(f"{part}.csv", ROW_COLUMNS, frames(method, [1, 2]))
         write_csv(f"{part}-models.csv", MODEL_COLUMNS, [model_row(method, 10)])
-        (tmp_path / f"golf--{method}.json").write_text('{"context": {}, "benchmarks": [{"name": "%s"}]}' % method)
+        benchmark.write_text('{"context": {}, "benchmarks": [{"name": "%s"}]}' % benchmark.stem)
         cells.append(dict(scenario="shoot", frame_set="shoot-1", model="golf.obj", method=method, rows=f"{part}.csv",
-                          models=f"{part}-models.csv", benchmark=f"{part}.json"))
+                          models=f"{part}-models.csv", benchmark=str(benchmark), line=line))
     write_csv(tmp_path / "cells.csv", list(cells[0]), cells)
-    (tmp_path / "cells.txt").write_text("run rssca\nrun fast\n")
+    (tmp_path / "cells.txt").write_text("run rssca-toc,fast\nrun fcl\n")
     done = run(os.path.join(RUNNERS, "merge_cells.py"), tmp_path)
     assert done.returncode == 0, done.stderr
     merged = list(csv.DictReader(open(tmp_path / "shoot.csv")))
-    assert [r["method"] for r in merged] == ["rssca", "rssca", "fast", "fast"]
-    assert len(list(csv.DictReader(open(tmp_path / "models.csv")))) == 2
-    os.remove(tmp_path / "golf--fast.json")
+    assert [r["method"] for r in merged] == ["rssca-toc", "rssca-toc", "fcl", "fcl", "fast", "fast"]
+    assert len(list(csv.DictReader(open(tmp_path / "models.csv")))) == 3
+    names = [b["name"] for b in json.load(open(tmp_path / "shoot-benchmark.json"))["benchmarks"]]
+    assert names == ["golf--rssca-toc+fast", "golf--fcl"]
+    os.remove(tmp_path / "golf--fast.csv")
     done = run(os.path.join(RUNNERS, "merge_cells.py"), tmp_path)
-    assert done.returncode != 0 and "shoot/shoot-1/golf.obj/fast: no parts; its command: run fast" in done.stderr
+    assert done.returncode != 0 and "shoot/shoot-1/golf.obj/fast: no parts; its command: run rssca-toc,fast" in done.stderr

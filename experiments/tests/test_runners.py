@@ -235,3 +235,31 @@ def test_seed_frames_with_the_public_seed_give_the_public_set(tmp_path):
     assert done.returncode == 0, done.stderr
     with open(os.path.join(SHARED_BENCH, "frames", "shoot-3.json")) as public:
         assert (tmp_path / "shoot-3-seed3.json").read_text() == public.read()
+
+
+def test_methods_timed_together_share_one_line_of_each_model(tmp_path):
+    """rssca-toc and fast in one ccd-bench line of rounds, per-method parts, the other methods a
+    line each; the manifest keeps the registry's order and names each cell's line."""
+    b = tmp_path / "B" / "bin"
+    b.mkdir(parents=True)
+    query = b / "ccd-query"
+    query.write_text("#!/bin/sh\nprintf 'method,label,summary\\nrssca,,\\nrssca-toc,,\\nfcl,,\\nfast,,\\n' > \"$3\"\n")
+    query.chmod(0o755)
+    for folder, name in (("M", "golf.obj"), ("F", "shoot-1.json")):
+        (tmp_path / folder).mkdir()
+        (tmp_path / folder / name).write_text("")
+    plan = [sys.executable, os.path.join(RUNNERS, "plan_cells.py"), "--results-dir", str(tmp_path / "R"),
+            "--build-dir", str(tmp_path / "B"), "--models-dir", str(tmp_path / "M"), "--frames-dir",
+            str(tmp_path / "F"), "--shoot-sets", "shoot-1", "--models", "golf.obj", "--rounds", "4"]
+    done = subprocess.run(plan + ["--together", "rssca-toc,fast"], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    lines = (tmp_path / "R" / "cells.txt").read_text().splitlines()
+    assert [line.split("--methods=")[1].split()[0] for line in lines] == ["rssca", "rssca-toc,fast", "fcl"]
+    assert "--rounds=4" in lines[1] and "--set=fast:cache=" in lines[1] and "--rounds" not in lines[0]
+    assert "golf--{method}.csv" in lines[1] and "golf--rssca-toc+fast.json" in lines[1]
+    cells = list(csv.DictReader(open(tmp_path / "R" / "cells.csv")))
+    assert [(c["method"], c["line"]) for c in cells] == [("rssca", "1"), ("rssca-toc", "2"), ("fcl", "3"),
+                                                         ("fast", "2")]
+    assert cells[3]["rows"].endswith("golf--fast.csv") and cells[3]["benchmark"] == cells[1]["benchmark"]
+    refused = subprocess.run(plan + ["--together", "rssca-toc,fcl"], capture_output=True, text=True)
+    assert refused.returncode != 0 and "cannot be timed together" in refused.stderr

@@ -1,7 +1,9 @@
 // ccd-bench: the Google Benchmark driver of every scenario. One benchmark per (scenario,
 // frame set, model, method) cell; one benchmark iteration runs all of the cell's frames once, in
-// order, and each frame keeps the median of its times over the iterations. Every answer
-// is classed against the reference (reference.h), computed and stored on first use.
+// order, and each frame keeps the median of its times over every iteration of the cell. With
+// --rounds, a cell's iterations come in rounds and the rounds of all cells run in a random
+// order, so a slow spell of the machine falls on every method alike. Every answer is classed
+// against the reference (reference.h), computed and stored on first use.
 // Usage and flags: README.md ("The benchmark driver"), or ccd-bench --help.
 #include <benchmark/benchmark.h>
 
@@ -31,7 +33,8 @@ namespace {
 
 constexpr const char* kUsage = R"(usage: ccd-bench [--scenario=NAME] [--frames=PATH] [--models_dir=DIR] [--models=a.obj,...]
                  [--methods=rssca,...] [--reference_dir=DIR] [--out=FILE.csv] [--models_out=FILE.csv]
-                 [--limit=N] [--min_time=S] [--threshold=X] [--set=KEY=VALUE]... [--goals]
+                 [--limit=N] [--min_time=S] [--rounds=N] [--threshold=X] [--set=[METHOD:]KEY=VALUE]...
+                 [--goals]
                  [Google Benchmark flags]
   --scenario=NAME     the scenario's name in the rows (default shoot)
   --frames=PATH       frames file; '{model}' in it stands for the model's name without extension
@@ -41,13 +44,18 @@ constexpr const char* kUsage = R"(usage: ccd-bench [--scenario=NAME] [--frames=P
   --methods=LIST      methods (default: every method of the registry)
   --reference_dir=DIR reference answers, DIR/<frames name>/<model name>.csv, computed when missing
                       (default results/reference)
-  --out=FILE          per-frame rows (default: none)
-  --models_out=FILE   one row per model and method: build time, memory (default: none)
+  --out=FILE          per-frame rows (default: none); '{method}' in it: one file per method
+  --models_out=FILE   one row per model and method: build time, memory (default: none); '{method}'
+                      as in --out
   --limit=N           only the first N frames
   --min_time=S        least time each cell's frames are repeated for (default 1)
+  --rounds=N          each cell runs its frames in N rounds of min_time/N, the rounds of all the
+                      cells in a random order, so that methods compared on a model are timed in
+                      the same spells of the machine (default 1: cell after cell)
   --threshold=X       contact distance (default: the frames file's); the reference of another
                       threshold is stored as <model name>-threshold-X.csv
   --set=KEY=VALUE     a method setting, repeatable (given to every method run)
+  --set=METHOD:KEY=VALUE  a setting given to that method only
   --goals             print the RSS-CA issues' targets against what was measured, per cell
                       (experiments/checks/check_goals.py on this run's rows)
 The frame set of a row is the frames file's name without extension (shoot-1, drop-bunny).
@@ -63,8 +71,10 @@ struct Flags {
   std::string out, models_out;
   long limit = -1;
   double min_time = 1.0;
+  long rounds = 1;
   double threshold = -1.0;  // <= 0: the frames file's
-  ccd::MethodSettings settings;
+  ccd::MethodSettings settings;                             // every method's
+  std::map<std::string, ccd::MethodSettings> method_settings;  // one method's, by name
   bool goals = false;
 };
 
@@ -102,11 +112,17 @@ Flags take_flags(int* argc, char** argv) try {
     else if (name == "--models_out") f.models_out = value;
     else if (name == "--limit") f.limit = experiments::positive_count(name, value);
     else if (name == "--min_time") f.min_time = experiments::positive_number(name, value);
+    else if (name == "--rounds") f.rounds = experiments::positive_count(name, value);
     else if (name == "--threshold") f.threshold = experiments::positive_number(name, value);
     else if (name == "--set") {
       const auto kv = value.find('=');
       if (kv == std::string::npos || kv == 0) usage_error("--set expects KEY=VALUE, got '" + value + "'");
-      f.settings[value.substr(0, kv)] = value.substr(kv + 1);
+      const std::string key = value.substr(0, kv);
+      const auto colon = key.find(':');
+      if (colon == std::string::npos) f.settings[key] = value.substr(kv + 1);
+      else if (colon == 0 || colon + 1 == key.size())
+        usage_error("--set expects METHOD:KEY=VALUE, got '" + value + "'");
+      else f.method_settings[key.substr(0, colon)][key.substr(colon + 1)] = value.substr(kv + 1);
     }
     else if (a == "--goals") f.goals = true;
     else argv[kept++] = argv[i];
@@ -114,12 +130,21 @@ Flags take_flags(int* argc, char** argv) try {
   *argc = kept;
   if (f.methods.empty())
     for (const auto& m : experiments::method_registry()) f.methods.push_back(m.name);
+  for (const auto& [method, settings] : f.method_settings)
+    if (std::find(f.methods.begin(), f.methods.end(), method) == f.methods.end())
+      usage_error("--set " + method + ":" + settings.begin()->first + "=...: '" + method + "' is not among --methods");
   return f;
 } catch (const std::invalid_argument& e) {
   usage_error(e.what());
 }
 
 std::string stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
+
+// `path` with '{name}' in it replaced by `value` (the first one; a path without it as it is).
+std::string with_field(std::string path, const std::string& name, const std::string& value) {
+  if (const auto at = path.find("{" + name + "}"); at != std::string::npos) path.replace(at, name.size() + 2, value);
+  return path;
+}
 
 // One model with its frames and their reference answers.
 struct ModelCase {
@@ -128,22 +153,24 @@ struct ModelCase {
   experiments::FramesFile frames;
   std::vector<experiments::ReferenceAnswer> references;
   std::unique_ptr<experiments::ReferenceOracle> oracle;
-  ccd::MethodSettings settings;
 };
 
-// What one (model, method) cell measured.
+// What one (model, method) cell measured. Google Benchmark calls a cell more than once (to
+// find how many iterations fill its time, and once a round); the method is built at the
+// first call and kept, and every iteration of every call is a sample.
 struct Cell {
   ModelCase* model = nullptr;
   std::string method;
+  ccd::MethodSettings settings;
   std::string status = "not run";  // ok, not_applicable, error
   std::string note;                // why, when not ok
+  std::unique_ptr<ccd::CcdMethod> built;
   double build_ms = 0.0;
   std::size_t memory = 0;
   std::vector<ccd::CcdResult> results;
   std::vector<std::vector<double>> times_us;  // per frame, one sample per iteration, sorted
   std::vector<experiments::Verdict> verdicts;
   std::vector<double> reference_distance;     // the reference's distance at each reported toc
-  std::size_t index = 0, count = 0;           // for the progress line
 
   double median_us(std::size_t k) const { return times_us[k][times_us[k].size() / 2]; }
   double average_ms() const {
@@ -158,20 +185,21 @@ struct Cell {
   }
 };
 
-std::chrono::steady_clock::time_point g_start;
+using Clock = std::chrono::steady_clock;
+Clock::time_point g_start;
+std::size_t g_started = 0, g_cells = 0;  // for the progress line
 
-void run_cell(benchmark::State& state, Cell* cell) {
-  using Clock = std::chrono::steady_clock;
+// The cell's method, built at its first call (with a progress line), or why it is not.
+void build_cell(Cell* cell) {
   const ModelCase& model = *cell->model;
-  if (cell->status == "not run")  // Google Benchmark may call a cell more than once
-    std::cerr << "ccd-bench: cell " << cell->index + 1 << "/" << cell->count << " " << model.frame_set << " / "
-              << model.mesh.name << " / " << cell->method << ", " << std::fixed << std::setprecision(0)
-              << std::chrono::duration<double>(Clock::now() - g_start).count() << " s so far\n"
-              << std::defaultfloat;
-  std::unique_ptr<ccd::CcdMethod> method;
+  std::cerr << "ccd-bench: cell " << ++g_started << "/" << g_cells << " " << model.frame_set << " / "
+            << model.mesh.name << " / " << cell->method << ", " << std::fixed << std::setprecision(0)
+            << std::chrono::duration<double>(Clock::now() - g_start).count() << " s so far\n"
+            << std::defaultfloat;
   const auto build_start = Clock::now();
   try {
-    method = experiments::find_method(cell->method).make(model.mesh, model.mesh, model.settings);
+    cell->built = experiments::find_method(cell->method).make(model.mesh, model.mesh, cell->settings);
+    cell->status = "ok";
   } catch (const ccd::NotApplicable& e) {
     cell->status = "not_applicable";
     cell->note = e.what();
@@ -179,32 +207,38 @@ void run_cell(benchmark::State& state, Cell* cell) {
     cell->status = "error";
     cell->note = e.what();
   }
-  if (!method) {
+  cell->build_ms = std::chrono::duration<double, std::milli>(Clock::now() - build_start).count();
+  cell->results.assign(model.frames.frames.size(), {});
+  cell->times_us.assign(model.frames.frames.size(), {});
+}
+
+void run_cell(benchmark::State& state, Cell* cell) {
+  if (cell->status == "not run") build_cell(cell);
+  if (cell->status != "ok") {
     state.SkipWithError((cell->status + ": " + cell->note).c_str());
     for (auto _ : state) {
     }
     return;
   }
-  cell->build_ms = std::chrono::duration<double, std::milli>(Clock::now() - build_start).count();
+  const ModelCase& model = *cell->model;
   const auto& frames = model.frames.frames;
-  cell->results.assign(frames.size(), {});
-  cell->times_us.assign(frames.size(), {});
+  ccd::CcdMethod& method = *cell->built;
   for (auto _ : state) {
     for (std::size_t k = 0; k < frames.size(); ++k) {
       const ccd::CcdQuery query{frames[k].moving, frames[k].fixed, model.frames.threshold};
       const auto t0 = Clock::now();
-      ccd::CcdResult r = method->query(query);
+      ccd::CcdResult r = method.query(query);
       const double us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
       cell->times_us[k].push_back(us - 1e6 * r.stats.feature_seconds);
       benchmark::DoNotOptimize(r);
       cell->results[k] = std::move(r);
     }
   }
-  cell->memory = method->memory_bytes();
-  cell->status = "ok";
+  cell->memory = method.memory_bytes();
   for (auto& s : cell->times_us) std::sort(s.begin(), s.end());
   std::size_t collide = 0;
   for (const auto& r : cell->results) collide += r.collide ? 1 : 0;
+  // The cell's samples so far (with --rounds, this round's and the rounds' before).
   state.counters["avg_ms"] = cell->average_ms();
   state.counters["worst_ms"] = cell->worst_ms();
   state.counters["collide"] = static_cast<double>(collide);
@@ -224,14 +258,16 @@ void classify_cell(Cell& cell) {
   }
 }
 
-// Per-frame rows, with each answer's verdict against the reference.
-std::string frame_rows(const std::string& scenario, const std::vector<Cell>& cells) {
+// Per-frame rows, with each answer's verdict against the reference; of one method's cells
+// when `method` is not empty.
+std::string frame_rows(const std::string& scenario, const std::vector<Cell>& cells, const std::string& method = "") {
   std::ostringstream csv;
   csv << std::setprecision(17)
       << "scenario,frame_set,model,method,frame,collide,toc,tri_moving,tri_fixed,distance,iterations,iterations_sphere,"
          "iterations_upper,iterations_exact,bv_tests,tri_tests,time_us,time_us_min,repeats,status,verdict,"
          "toc_error,reference_distance,t_thr,t_touch,note\n";
   for (const Cell& cell : cells) {
+    if (!method.empty() && cell.method != method) continue;
     const ModelCase& model = *cell.model;
     const std::string head = scenario + "," + model.frame_set + "," + model.mesh.name + "," + cell.method + ",";
     if (cell.status != "ok") {
@@ -257,11 +293,12 @@ std::string frame_rows(const std::string& scenario, const std::vector<Cell>& cel
   return csv.str();
 }
 
-std::string model_rows(const std::string& scenario, const std::vector<Cell>& cells) {
+std::string model_rows(const std::string& scenario, const std::vector<Cell>& cells, const std::string& method = "") {
   std::ostringstream csv;
   csv << std::setprecision(10)
       << "scenario,frame_set,model,method,triangles,status,build_ms,memory_bytes,bytes_per_triangle,note\n";
   for (const Cell& c : cells) {
+    if (!method.empty() && c.method != method) continue;
     const std::size_t n = c.model->mesh.triangle_count();
     csv << scenario << ',' << c.model->frame_set << ',' << c.model->mesh.name << ',' << c.method << ',' << n << ','
         << c.status << ',';
@@ -270,6 +307,14 @@ std::string model_rows(const std::string& scenario, const std::vector<Cell>& cel
     csv << ',' << experiments::csv_text(c.note) << '\n';
   }
   return csv.str();
+}
+
+// Writes rows("") to `path`, or with '{method}' in it rows(m) to a file of each method m.
+template <class Rows>
+void write_rows(const std::string& path, const std::vector<std::string>& methods, Rows rows) {
+  if (path.empty()) return;
+  if (path.find("{method}") == std::string::npos) return experiments::write_whole_file(path, rows(""));
+  for (const std::string& m : methods) experiments::write_whole_file(with_field(path, "method", m), rows(m));
 }
 
 // The RSS-CA issues' targets against this run's rows, by the one definition of them,
@@ -317,8 +362,14 @@ void print_summary(const std::vector<Cell>& cells) {
 
 int main(int argc, char** argv) {
   const Flags flags = take_flags(&argc, argv);
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+  // Rounds of every cell in a random order: Google Benchmark's random interleaving (a flag
+  // given after it still wins).
+  std::vector<char*> args(argv, argv + argc);
+  std::string interleave = "--benchmark_enable_random_interleaving=true";
+  if (flags.rounds > 1) args.insert(args.begin() + 1, interleave.data());
+  int arg_count = static_cast<int>(args.size());
+  benchmark::Initialize(&arg_count, args.data());
+  if (benchmark::ReportUnrecognizedArguments(arg_count, args.data())) return 2;
 
   std::vector<std::unique_ptr<ModelCase>> models;
   try {
@@ -326,12 +377,9 @@ int main(int argc, char** argv) {
     for (const std::string& name : flags.models) {
       auto c = std::make_unique<ModelCase>();
       c->mesh = experiments::load_model(flags.models_dir + "/" + name, true);
-      std::string frames_path = flags.frames;
-      if (const auto at = frames_path.find("{model}"); at != std::string::npos)
-        frames_path.replace(at, 7, stem(name));
+      const std::string frames_path = with_field(flags.frames, "model", stem(name));
       c->frames = experiments::load_frames(frames_path);
       c->frame_set = stem(frames_path);
-      c->settings = flags.settings;
       const bool own_threshold = flags.threshold > 0.0 && flags.threshold != c->frames.threshold;
       if (flags.threshold > 0.0) c->frames.threshold = flags.threshold;
       if (flags.limit > 0 && static_cast<std::size_t>(flags.limit) < c->frames.frames.size())
@@ -366,24 +414,25 @@ int main(int argc, char** argv) {
       Cell& cell = cells.emplace_back();
       cell.model = model.get();
       cell.method = method;
-      cell.index = cells.size() - 1;
-      cell.count = models.size() * flags.methods.size();
-      benchmark::RegisterBenchmark(
+      cell.settings = flags.settings;
+      if (const auto own = flags.method_settings.find(method); own != flags.method_settings.end())
+        cell.settings.insert(own->second.begin(), own->second.end());
+      auto* b = benchmark::RegisterBenchmark(
           (flags.scenario + "/" + model->frame_set + "/" + stem(model->mesh.name) + "/" + method).c_str(), run_cell,
-          &cell)
-          ->Unit(benchmark::kMillisecond)
-          ->MinTime(flags.min_time)
-          ->UseRealTime();
+          &cell);
+      b->Unit(benchmark::kMillisecond)->MinTime(flags.min_time / static_cast<double>(flags.rounds))->UseRealTime();
+      if (flags.rounds > 1) b->Repetitions(static_cast<int>(flags.rounds));
     }
+  g_cells = cells.size();
   g_start = std::chrono::steady_clock::now();
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
 
   try {
     for (Cell& c : cells) classify_cell(c);
-    if (!flags.out.empty()) experiments::write_whole_file(flags.out, frame_rows(flags.scenario, cells));
-    if (!flags.models_out.empty())
-      experiments::write_whole_file(flags.models_out, model_rows(flags.scenario, cells));
+    write_rows(flags.out, flags.methods, [&](const std::string& m) { return frame_rows(flags.scenario, cells, m); });
+    write_rows(flags.models_out, flags.methods,
+               [&](const std::string& m) { return model_rows(flags.scenario, cells, m); });
     print_summary(cells);
     return flags.goals ? print_goals(flags.scenario, cells) : 0;
   } catch (const std::exception& e) {
