@@ -51,6 +51,16 @@ def making(*folders):
     return command("mkdir", "-p", *folders) + " && "
 
 
+def timed_lines(cell_methods, together):
+    """The methods of one (scenario, frame set, model), a list per line of cells.txt: each
+    alone, but those of `together` in one line, in the place of the first of them, when two
+    or more of them run there."""
+    joined = [m for m in cell_methods if m in together]
+    if len(joined) < 2:
+        return [[m] for m in cell_methods]
+    return [joined if m == joined[0] else [m] for m in cell_methods if m not in joined[1:]]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--results-dir", required=True)
@@ -116,15 +126,11 @@ def main():
                                    "--frames", frames_of["shoot", s], "--csv",
                                    os.path.join(r, "reference", s, stem(m) + ".csv"), *limit))
 
-    # A line per cell, but the methods timed together share one line of their (scenario,
-    # frame set, model), in the place of the first of them.
     plan = [("shoot", s, m, methods) for s in sets for m in models]
     plan += [("drop", "drop-" + stem(m), m, [x for x in methods if x not in drop_skip]) for m in drop_models]
     cells, manifest = [], []
     for scenario, frame_set, model, cell_methods in plan:
-        joined = [x for x in cell_methods if x in together]
-        lines = [joined if len(joined) > 1 and x in joined else [x] for x in cell_methods
-                 if len(joined) < 2 or x not in joined[1:]]
+        lines = timed_lines(cell_methods, together)
         folder = os.path.join(r, "parts", scenario, frame_set)
         parts = {}  # method -> (its line's number, its part, its line's benchmark file)
         for line in lines:
@@ -157,8 +163,8 @@ def main():
         w = csv.DictWriter(f, fieldnames=list(manifest[0]), lineterminator="\n")
         w.writeheader()
         w.writerows(manifest)
-    print(f"plan_cells: {len(untimed)} untimed commands ({r}/untimed.txt), {len(cells)} timed cells "
-          f"({r}/cells.txt)", file=sys.stderr)
+    print(f"plan_cells: {len(untimed)} untimed commands ({r}/untimed.txt), {len(cells)} timed lines "
+          f"for {len(manifest)} cells ({r}/cells.txt)", file=sys.stderr)
 
 
 if __name__ == "__main__":
