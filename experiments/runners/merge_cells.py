@@ -37,8 +37,9 @@ def join_csv(parts):
 
 
 def join_benchmarks(parts):
+    """The benchmarks of every file, each file once (the cells of one line share it)."""
     merged = None
-    for path in parts:
+    for path in dict.fromkeys(parts):
         data = json.loads(read_text(path))
         if merged is None:
             merged = data
@@ -74,7 +75,7 @@ def main():
     for scenario in dict.fromkeys(c["scenario"] for c in cells):
         mine = [c for c in cells if c["scenario"] == scenario]
         write_whole(os.path.join(results, scenario + ".csv"), join_csv([c["rows"] for c in mine]))
-        write_whole(os.path.join(results, scenario + "-benchmark.json"), join_benchmarks(list(dict.fromkeys(c["benchmark"] for c in mine))))
+        write_whole(os.path.join(results, scenario + "-benchmark.json"), join_benchmarks([c["benchmark"] for c in mine]))
     write_whole(os.path.join(results, "models.csv"), join_csv([c["models"] for c in cells]))
     print(f"merge_cells: {len(cells)} cells into {results}/: "
           + ", ".join(s + ".csv" for s in dict.fromkeys(c["scenario"] for c in cells)) + ", models.csv",

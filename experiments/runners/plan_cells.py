@@ -128,7 +128,7 @@ def main():
 
     plan = [("shoot", s, m, methods) for s in sets for m in models]
     plan += [("drop", "drop-" + stem(m), m, [x for x in methods if x not in drop_skip]) for m in drop_models]
-    cells, manifest = [], []
+    timed, manifest = [], []  # the lines of cells.txt; a row per cell
     for scenario, frame_set, model, cell_methods in plan:
         lines = timed_lines(cell_methods, together)
         folder = os.path.join(r, "parts", scenario, frame_set)
@@ -141,7 +141,7 @@ def main():
                 frames = min(args.fcl_extra_frames, args.limit or args.fcl_extra_frames)
             settings = ["--set=fast:cache=" + fast_cache] if "fast" in line else []
             rounds = [f"--rounds={args.rounds}"] if len(line) > 1 else []
-            cells.append(making(folder) + command(
+            timed.append(making(folder) + command(
                 os.path.join(b, "ccd-bench"), "--scenario=" + scenario, "--frames=" + frames_of[scenario, frame_set],
                 "--models_dir=" + args.models_dir, "--models=" + model, "--methods=" + ",".join(line),
                 "--reference_dir=" + os.path.join(r, "reference"), "--min_time=" + args.min_time, *rounds,
@@ -149,21 +149,21 @@ def main():
                 "--out=" + part + ".csv", "--models_out=" + part + "-models.csv",
                 "--benchmark_out=" + name + ".json", "--benchmark_out_format=json"))
             for method in line:
-                parts[method] = (len(cells), part.replace("{method}", method), name + ".json")
+                parts[method] = (len(timed), part.replace("{method}", method), name + ".json")
         for method in cell_methods:
             line, part, benchmark = parts[method]
             manifest.append({"scenario": scenario, "frame_set": frame_set, "model": model, "method": method,
                              "rows": part + ".csv", "models": part + "-models.csv", "benchmark": benchmark,
                              "line": line})
 
-    for name, lines in [("untimed.txt", untimed), ("cells.txt", cells)]:
+    for name, commands in [("untimed.txt", untimed), ("cells.txt", timed)]:
         with open(os.path.join(r, name), "w") as f:
-            f.writelines(line + "\n" for line in lines)
+            f.writelines(line + "\n" for line in commands)
     with open(os.path.join(r, "cells.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(manifest[0]), lineterminator="\n")
         w.writeheader()
         w.writerows(manifest)
-    print(f"plan_cells: {len(untimed)} untimed commands ({r}/untimed.txt), {len(cells)} timed lines "
+    print(f"plan_cells: {len(untimed)} untimed commands ({r}/untimed.txt), {len(timed)} timed lines "
           f"for {len(manifest)} cells ({r}/cells.txt)", file=sys.stderr)
 
 
