@@ -55,7 +55,7 @@ constexpr const char* kUsage = R"(usage: ccd-bench [--scenario=NAME] [--frames=P
   --threshold=X       contact distance (default: the frames file's); the reference of another
                       threshold is stored as <model name>-threshold-X.csv
   --set=KEY=VALUE     a method setting, repeatable (given to every method run)
-  --set=METHOD:KEY=VALUE  a setting given to that method only
+  --set=METHOD:KEY=VALUE  a setting given to that method only (over a KEY given to every method)
   --goals             print the RSS-CA issues' targets against what was measured, per cell
                       (experiments/checks/check_goals.py on this run's rows)
 The frame set of a row is the frames file's name without extension (shoot-1, drop-bunny).
@@ -416,7 +416,7 @@ int main(int argc, char** argv) {
       cell.method = method;
       cell.settings = flags.settings;
       if (const auto own = flags.method_settings.find(method); own != flags.method_settings.end())
-        cell.settings.insert(own->second.begin(), own->second.end());
+        for (const auto& [key, value] : own->second) cell.settings[key] = value;  // over every method's
       auto* b = benchmark::RegisterBenchmark(
           (flags.scenario + "/" + model->frame_set + "/" + stem(model->mesh.name) + "/" + method).c_str(), run_cell,
           &cell);
