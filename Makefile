@@ -29,7 +29,9 @@ ifeq ($(QUICK),1)
 else
   RESULTS_DIR ?= results
   PAPER_DIR ?= paper
-  SHOOT_SETS ?= shoot-1 shoot-3 shoot-4
+  # Every public shoot set (../shared/bench/scenario.md): shoot-2 is shoot-1's distribution
+  # with another seed.
+  SHOOT_SETS ?= shoot-1 shoot-2 shoot-3 shoot-4
   MODELS ?= $(ALL_MODELS)
   DROP_MODELS ?= torusknot.obj,bunny-closed.obj,bunny.ply
   DROP_ARGS ?=
@@ -176,17 +178,19 @@ merge:
 goals:
 	$(PYTHON) experiments/checks/check_goals.py $(RESULTS_DIR)
 
-# The cells and the goals on frames the suite was not developed on: each of SHOOT_SETS drawn
+# The cells and the goals on frames the suite was not developed on: each of SEED_SETS drawn
 # again from its own distribution with SEED (experiments/runners/seed_frames.py, whose set
 # names SET-seedSEED the sub-make's SHOOT_SETS repeat), the drops
 # with SEED; into SEED_DIR, results/ untouched. As long as the cells of `make reproduce`.
+# SEED_SETS: one public set of each distribution (shoot-2 would draw shoot-1's frames again).
 SEED ?= 101
 SEED_DIR ?= $(BUILD_DIR)/seed-$(SEED)
+SEED_SETS ?= $(filter-out shoot-2,$(SHOOT_SETS))
 .PHONY: seed-check
 seed-check: deps build
 	$(PYTHON) experiments/runners/seed_frames.py --gen-frames $(SHARED_DIR)/bench/gen_frames.py \
-	  --frames-dir $(FRAMES_DIR) --sets "$(SHOOT_SETS)" --seed $(SEED) --out-dir $(SEED_DIR)/frames --python $(PYTHON)
-	$(call CHECK_CELLS,$(SEED_DIR),$(foreach s,$(SHOOT_SETS),$(s)-seed$(SEED)),make seed-check \
+	  --frames-dir $(FRAMES_DIR) --sets "$(SEED_SETS)" --seed $(SEED) --out-dir $(SEED_DIR)/frames --python $(PYTHON)
+	$(call CHECK_CELLS,$(SEED_DIR),$(foreach s,$(SEED_SETS),$(s)-seed$(SEED)),make seed-check \
 	  SEED=$(SEED)$(if $(QUICK), QUICK=$(QUICK)),DROP_ARGS="$(DROP_ARGS) --seed $(SEED)")
 
 # The cells and the goals on frames from distributions the public sets do not cover

@@ -12,8 +12,8 @@ at most 0.5 x the FAST-like's on every model it applies to (closed models; same 
 frame set), at most 0.2 x fcl-oriented's on every model; worst frame at most 10 x its own
 median in every shoot cell, and in the drop at most 10 x the median of the steps that end in
 contact; at most 100 bytes a triangle; on shoot-1, torus knot average at most 0.4 ms and golf
-ball 0.2 ms (on shoot-1's distribution: also on its other seeds, `shoot-1-seedN`, which `make
-seed-check` draws). For `rssca`: every answer correct, at most 120 bytes a triangle. A target whose
+ball 0.2 ms (on shoot-1's distribution: also on shoot-2 and on its other seeds, `shoot-1-seedN`,
+which `make seed-check` draws). For `rssca`: every answer correct, at most 120 bytes a triangle. A target whose
 methods did not run (or do not apply) is listed as skipped. The spike target also names the
 worst frame and, when the rows count them, its evaluations against the median's (work, not
 time). Exit status 0 (a missed target is a result, not an error); 2 when a file is missing or
@@ -127,9 +127,16 @@ def no_spikes(key, cells, memory):
     return f"worst {c.worst():.3f} ms{work}, {of} {median:.3f} ms", f"worst <= 10 x {of}", c.worst() <= 10 * median
 
 
+# Public sets drawn from another public set's distribution with a seed of their own
+# (../shared/bench/scenario.md: shoot-2 is shoot-1's, another seed).
+SAME_DISTRIBUTION = {"shoot-2": "shoot-1"}
+
+
 def of_distribution(frame_set, public_set):
-    """Whether `frame_set` is `public_set` or one drawn again from its distribution (seed_frames.py)."""
-    return frame_set == public_set or frame_set.startswith(public_set + "-seed")
+    """Whether `frame_set` is `public_set`, a public set of its distribution, or one of them drawn
+    again with another seed (seed_frames.py)."""
+    base = frame_set.split("-seed")[0]
+    return SAME_DISTRIBUTION.get(base, base) == public_set
 
 
 def average_at_most(frame_set, model, limit_ms):

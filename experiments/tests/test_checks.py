@@ -80,19 +80,22 @@ def test_a_spike_is_shown_with_its_frame_and_its_work(tmp_path):
             "8.7 x the median's), median 0.100 ms | worst <= 10 x median | MISSED |") in done.stdout
 
 
-def test_the_shoot_1_targets_hold_on_its_other_seeds_only(tmp_path):
-    """shoot-1 drawn again with seed 7 is shoot-1's distribution, by the name seed_frames.py gives
-    it; shoot-11 is another set."""
+def test_the_shoot_1_targets_hold_on_its_distribution_only(tmp_path):
+    """shoot-1 drawn again with seed 7 (by the name seed_frames.py gives it) and shoot-2 (scenario.md:
+    the same distribution, another seed) are shoot-1's distribution; shoot-11 and shoot-3 are not."""
     sys.path.insert(0, RUNNERS)
     import seed_frames  # noqa: E402
     redrawn = seed_frames.seed_set_name("shoot-1", 7)
-    rows = [r for s in (redrawn, "shoot-11") for r in frames("rssca-toc", [300] * 4, frame_set=s)]
-    models = [model_row("rssca-toc", 90, s) for s in (redrawn, "shoot-11")]
+    sets = (redrawn, "shoot-2", "shoot-11", "shoot-3")
+    rows = [r for s in sets for r in frames("rssca-toc", [300] * 4, frame_set=s)]
+    models = [model_row("rssca-toc", 90, s) for s in sets]
     done = run(os.path.join(CHECKS, "check_goals.py"), results(tmp_path, rows, models))
     assert done.returncode == 0, done.stderr
-    assert f"| rssca-toc | golf ball shoot-1 average | shoot | {redrawn} | golf.obj | 0.300 ms | <= 0.2 ms | MISSED |" \
-        in done.stdout
-    assert "golf ball shoot-1 average | shoot | shoot-11" not in done.stdout
+    for s in (redrawn, "shoot-2"):
+        assert f"| rssca-toc | golf ball shoot-1 average | shoot | {s} | golf.obj | 0.300 ms | <= 0.2 ms | MISSED |" \
+            in done.stdout
+    for s in ("shoot-11", "shoot-3"):
+        assert f"golf ball shoot-1 average | shoot | {s}" not in done.stdout
 
 
 def test_same_answers_sees_a_changed_toc_but_not_a_changed_time(tmp_path):
