@@ -213,10 +213,22 @@ distribution-check: deps build
 	  SEED=$(SEED)$(if $(QUICK), QUICK=$(QUICK)),DROP_MODELS=)
 
 # The shoot-1 driver of the RSS-CA and baselines issues: every method on the torus knot
-# and the golf ball, with the RSS-CA issue's targets against what it measured.
+# and the golf ball, with the RSS-CA issue's targets against what it measured (BENCH_DIR).
+# FCL's public path (seconds a query) in a process of its own, once through its frames;
+# every other method in ROUNDS rounds in a random order, so that a slow spell of the machine
+# falls on each alike (README.md, "Run time": the FAST-like timed after FCL in one process
+# ran slower).
+BENCH_DIR ?= $(BUILD_DIR)/bench
+BENCH_ALONE ?= fcl
+BENCH = $(BUILD_DIR)/bin/ccd-bench --models_dir=$(MODELS_DIR) --frames=$(SHOOT_FRAMES) \
+  --models=torusknot.obj,golf.obj --reference_dir=$(BUILD_DIR)/bench-reference
 bench: build
-	$(BUILD_DIR)/bin/ccd-bench --models_dir=$(MODELS_DIR) --frames=$(SHOOT_FRAMES) \
-	  --models=torusknot.obj,golf.obj --reference_dir=$(BUILD_DIR)/bench-reference --goals
+	rm -rf $(BENCH_DIR) && mkdir -p $(BENCH_DIR)
+	$(BENCH) --methods=$(BENCH_ALONE) --out=$(BENCH_DIR)/alone.csv --models_out=$(BENCH_DIR)/alone-models.csv
+	$(BENCH) --skip_methods=$(BENCH_ALONE) --rounds=$(ROUNDS) --out=$(BENCH_DIR)/rounds.csv \
+	  --models_out=$(BENCH_DIR)/rounds-models.csv
+	$(PYTHON) experiments/checks/check_goals.py --rows $(BENCH_DIR)/alone.csv $(BENCH_DIR)/rounds.csv \
+	  --models $(BENCH_DIR)/alone-models.csv $(BENCH_DIR)/rounds-models.csv
 
 # The stability set (experiments/README.md, "Stability"): cases with known answers written
 # by the suite, every method on each in a child process with a time limit. A few minutes.

@@ -47,6 +47,15 @@ if(CCD_BUILD_TESTS)
                    --out ${stability_dir}/stability-rssca.csv --methods rssca --check)
   set_tests_properties(stability_rssca PROPERTIES FIXTURES_REQUIRED stability_cases TIMEOUT 900)
 
+  # ccd-bench's methods and rounds: --skip_methods, --rounds (tests/).
+  if(TARGET ccd-bench)
+    add_test(NAME bench_methods
+             COMMAND ${CCD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_bench_methods.py $<TARGET_FILE:ccd-bench>
+                     ${PROJECT_SOURCE_DIR}/../shared/models ${PROJECT_SOURCE_DIR}/../shared/bench/frames/shoot-1.json
+                     ${PROJECT_BINARY_DIR}/bench-methods-test)
+    set_tests_properties(bench_methods PROPERTIES TIMEOUT 600)
+  endif()
+
   # The drop scenario's own references against the frames file's (tests/).
   include(GoogleTest)
   add_executable(test_drop_scenario tests/test_drop_scenario.cpp)

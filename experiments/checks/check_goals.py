@@ -5,7 +5,7 @@ merged results folder, `ccd-bench --goals` on the rows of its own run.
 
     check_goals.py RESULTS_DIR                  reads shoot.csv, drop.csv (when there), models.csv;
                                                 writes RESULTS_DIR/goals.md and prints it
-    check_goals.py --rows A.csv [B.csv ...] --models M.csv    prints the table only
+    check_goals.py --rows A.csv [B.csv ...] --models M.csv [N.csv ...]    prints the table only
 
 Targets (TARGETS below): for the improved method `rssca-toc`, every answer correct; average
 at most 0.5 x the FAST-like's on every model it applies to (closed models; same scenario and
@@ -198,18 +198,18 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("results_dir", nargs="?")
     ap.add_argument("--rows", nargs="+", help="per-frame CSVs (shoot.csv's columns) instead of a results folder")
-    ap.add_argument("--models", help="models.csv with --rows")
+    ap.add_argument("--models", nargs="+", help="models.csv files (their columns) with --rows")
     args = ap.parse_args()
     if bool(args.results_dir) == bool(args.rows) or bool(args.rows) != bool(args.models):
         ap.error("give RESULTS_DIR, or --rows and --models")
     if args.results_dir:
         row_files = [os.path.join(args.results_dir, n) for n in ("shoot.csv", "drop.csv")]
         row_files = row_files[:1] + [p for p in row_files[1:] if os.path.exists(p)]
-        model_file = os.path.join(args.results_dir, "models.csv")
+        model_files = [os.path.join(args.results_dir, "models.csv")]
     else:
-        row_files, model_file = args.rows, args.models
+        row_files, model_files = args.rows, args.models
     rows = [r for path in row_files for r in read(path, ROW_KEYS)]
-    text = goals_table(rows, read(model_file, MODEL_KEYS))
+    text = goals_table(rows, [m for path in model_files for m in read(path, MODEL_KEYS)])
     if args.results_dir:
         out = os.path.join(args.results_dir, "goals.md")
         with open(out + ".partial", "w") as f:

@@ -32,7 +32,7 @@
 namespace {
 
 constexpr const char* kUsage = R"(usage: ccd-bench [--scenario=NAME] [--frames=PATH] [--models_dir=DIR] [--models=a.obj,...]
-                 [--methods=rssca,...] [--reference_dir=DIR] [--out=FILE.csv] [--models_out=FILE.csv]
+                 [--methods=rssca,... | --skip_methods=fcl,...] [--reference_dir=DIR] [--out=FILE.csv] [--models_out=FILE.csv]
                  [--limit=N] [--min_time=S] [--rounds=N] [--threshold=X] [--set=[METHOD:]KEY=VALUE]...
                  [--goals]
                  [Google Benchmark flags]
@@ -42,6 +42,7 @@ constexpr const char* kUsage = R"(usage: ccd-bench [--scenario=NAME] [--frames=P
   --models_dir=DIR    where the models are (default ../shared/models)
   --models=LIST       model files in DIR (default torusknot.obj,golf.obj)
   --methods=LIST      methods (default: every method of the registry)
+  --skip_methods=LIST every method of the registry but these (not with --methods)
   --reference_dir=DIR reference answers, DIR/<frames name>/<model name>.csv, computed when missing
                       (default results/reference)
   --out=FILE          per-frame rows (default: none); '{method}' in it: one file per method
@@ -66,7 +67,7 @@ struct Flags {
   std::string frames = "../shared/bench/frames/shoot-1.json";
   std::string models_dir = "../shared/models";
   std::vector<std::string> models = {"torusknot.obj", "golf.obj"};
-  std::vector<std::string> methods;
+  std::vector<std::string> methods, skip_methods;
   std::string reference_dir = "results/reference";
   std::string out, models_out;
   long limit = -1;
@@ -107,6 +108,7 @@ Flags take_flags(int* argc, char** argv) try {
     else if (name == "--models_dir") f.models_dir = value;
     else if (name == "--models") f.models = split_list(value);
     else if (name == "--methods") f.methods = split_list(value);
+    else if (name == "--skip_methods") f.skip_methods = split_list(value);
     else if (name == "--reference_dir") f.reference_dir = value;
     else if (name == "--out") f.out = value;
     else if (name == "--models_out") f.models_out = value;
@@ -128,6 +130,17 @@ Flags take_flags(int* argc, char** argv) try {
     else argv[kept++] = argv[i];
   }
   *argc = kept;
+  if (!f.skip_methods.empty()) {
+    if (!f.methods.empty()) usage_error("--methods and --skip_methods: give one of them");
+    const auto& registry = experiments::method_registry();
+    for (const std::string& skipped : f.skip_methods)
+      if (std::none_of(registry.begin(), registry.end(), [&](const auto& m) { return m.name == skipped; }))
+        usage_error("--skip_methods=" + skipped + ": no such method in the registry");
+    for (const auto& m : registry)
+      if (std::find(f.skip_methods.begin(), f.skip_methods.end(), m.name) == f.skip_methods.end())
+        f.methods.push_back(m.name);
+    if (f.methods.empty()) usage_error("--skip_methods leaves no method to run");
+  }
   if (f.methods.empty())
     for (const auto& m : experiments::method_registry()) f.methods.push_back(m.name);
   for (const auto& [method, settings] : f.method_settings)
