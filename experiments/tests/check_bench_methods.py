@@ -30,7 +30,7 @@ def main():
     expected = {"rssca": [2, 2], "rssca-toc": [2, 2]}
     if rounds != expected:
         sys.exit(f"rounds per method {rounds}, expected {expected}")
-    for flags, message in ((["--skip_methods=nosuch"], "--skip_methods=nosuch: no such method in the registry"),
+    for flags, message in ((["--skip_methods=nosuch"], "unknown method 'nosuch'"),
                            (["--skip_methods=fcl", "--methods=rssca"], "--methods and --skip_methods")):
         refused = subprocess.run(common + flags, capture_output=True, text=True, timeout=60)
         if refused.returncode != 2 or message not in refused.stderr:

@@ -130,19 +130,14 @@ Flags take_flags(int* argc, char** argv) try {
     else argv[kept++] = argv[i];
   }
   *argc = kept;
-  if (!f.skip_methods.empty()) {
-    if (!f.methods.empty()) usage_error("--methods and --skip_methods: give one of them");
-    const auto& registry = experiments::method_registry();
-    for (const std::string& skipped : f.skip_methods)
-      if (std::none_of(registry.begin(), registry.end(), [&](const auto& m) { return m.name == skipped; }))
-        usage_error("--skip_methods=" + skipped + ": no such method in the registry");
-    for (const auto& m : registry)
+  if (!f.skip_methods.empty() && !f.methods.empty()) usage_error("--methods and --skip_methods: give one of them");
+  for (const std::string& skipped : f.skip_methods) experiments::find_method(skipped);  // a name it knows
+  if (f.methods.empty()) {
+    for (const auto& m : experiments::method_registry())
       if (std::find(f.skip_methods.begin(), f.skip_methods.end(), m.name) == f.skip_methods.end())
         f.methods.push_back(m.name);
     if (f.methods.empty()) usage_error("--skip_methods leaves no method to run");
   }
-  if (f.methods.empty())
-    for (const auto& m : experiments::method_registry()) f.methods.push_back(m.name);
   for (const auto& [method, settings] : f.method_settings)
     if (std::find(f.methods.begin(), f.methods.end(), method) == f.methods.end())
       usage_error("--set " + method + ":" + settings.begin()->first + "=...: '" + method + "' is not among --methods");
