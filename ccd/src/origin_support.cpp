@@ -30,20 +30,23 @@ double OriginSupport::of(std::int32_t node) {
 double OriginSupport::search(std::int32_t node) {
   const RssNode& n = bvh_->node(node);
   if (n.is_leaf()) return leaf_support(n);
-  // A child's reach: a leaf's support itself (a few vertices cost less than its cut ball),
-  // an internal node's cut ball. The farther first; the other is searched only if it
-  // reaches past the support found.
+  // The child more likely to hold the farthest vertex first: a leaf by its support (a few
+  // vertices), an internal node by its centre along u (no reach is needed to order them).
+  // The other is searched only if it could reach past the support found: a leaf by its
+  // support, an internal node by its sphere, then by its cut ball, each at least the
+  // support of what lies below it.
   const std::int32_t c = n.first();
   const RssNode* child[2] = {&bvh_->node(c), &bvh_->node(c + 1)};
-  auto reach_of = [&](const RssNode& k) {
-    return k.is_leaf() ? leaf_support(k) : origin_ball_reach(k, k.axes(), Vec3(k.center[0], k.center[1], k.center[2]), u_);
-  };
-  const double reach[2] = {reach_of(*child[0]), reach_of(*child[1])};
-  auto support_of = [&](int k) { return child[k]->is_leaf() ? reach[k] : of(c + k); };
-  const int first = reach[0] >= reach[1] ? 0 : 1, second = 1 - first;
-  double support = support_of(first);
-  if (reach[second] > support) support = std::max(support, support_of(second));
-  return support;
+  auto center_of = [](const RssNode& k) { return Vec3(k.center[0], k.center[1], k.center[2]); };
+  auto order_key = [&](const RssNode& k) { return k.is_leaf() ? leaf_support(k) : u_.dot(center_of(k)); };
+  const double key[2] = {order_key(*child[0]), order_key(*child[1])};
+  const int first = key[0] >= key[1] ? 0 : 1, second = 1 - first;
+  const double support = child[first]->is_leaf() ? key[first] : of(c + first);
+  const RssNode& other = *child[second];
+  if (other.is_leaf()) return std::max(support, key[second]);
+  if (std::min<double>(other.radius_bound, key[second] + other.sphere_radius()) <= support) return support;
+  if (origin_ball_reach(other, other.axes(), center_of(other), u_) <= support) return support;
+  return std::max(support, of(c + second));
 }
 
 double OriginSupport::leaf_support(const RssNode& leaf) const {

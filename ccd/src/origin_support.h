@@ -16,8 +16,8 @@ namespace ccd {
 
 // For one model and one direction, each node's support, found by branch and bound over the
 // node's subtree and remembered for every node it is found for until the next direction: a
-// child whose reach (a leaf's support, an internal node's cut ball) is no farther than the
-// support already found in its sibling holds no farther vertex and is not searched
+// child whose reach (a leaf's support, an internal node's sphere or cut ball) is no farther
+// than the support already found in its sibling holds no farther vertex and is not searched
 // (ccd/README.md, "The exact supports along the origin line").
 class OriginSupport {
  public:
