@@ -6,8 +6,13 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-# Release is what every reported figure is measured with (-O3, no asserts).
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# Release is what every reported figure is measured with (-O3, no asserts). No errno
+# from libm: nothing reads it, and without it a square root is one instruction, not one
+# with a branch to the library for a negative argument (a NaN either way); RSS-CA-ToC's
+# instructions -2.4% on the golf ball and the torus knot, every answer and count the same.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -fno-math-errno")
+# The flags in use, for machine.json (the cache's CMAKE_CXX_FLAGS_RELEASE keeps CMake's default).
+set(CCD_CXX_FLAGS_RELEASE_IN_USE "${CMAKE_CXX_FLAGS_RELEASE}" CACHE INTERNAL "Release flags in use")
 # Link-time optimisation of Release builds: the searches' hottest calls cross files (the
 # pair and motion bounds, a node's axes); inlined, a query takes 3-6% less time, with the
 # same arithmetic (every per-frame answer and count checked equal). Recorded in machine.json.

@@ -82,7 +82,7 @@ def main():
         "compiler": (run(cmake_cache(args.build_dir, "CMAKE_CXX_COMPILER") or "c++", "--version").splitlines()
                      or [""])[0],
         "build_type": cmake_cache(args.build_dir, "CMAKE_BUILD_TYPE"),
-        "cxx_flags_release": cmake_cache(args.build_dir, "CMAKE_CXX_FLAGS_RELEASE"),
+        "cxx_flags_release": cmake_cache(args.build_dir, "CCD_CXX_FLAGS_RELEASE_IN_USE"),
         "link_time_optimisation": cmake_cache(args.build_dir, "CCD_LTO_IN_USE"),
         "packages": versions,
     }
