@@ -74,7 +74,9 @@ def machine_macros(M, m):
     lto = " with link-time optimisation" if m.get("link_time_optimisation") == "ON" else ""
     M["MachineFlags"] = tex_text(m.get("cxx_flags_release", "n/a") + lto)
     M["MachineDate"] = tex_text(m.get("date", "n/a"))
-    M["MachineCommit"] = tex_text(str(m.get("commit", "n/a"))[:10] + (" (modified)" if m.get("commit_dirty") else ""))
+    changed = m.get("local_changes") or []
+    modified = (" (modified: " + ", ".join(changed) + ")" if 0 < len(changed) <= 3 else " (modified)")
+    M["MachineCommit"] = tex_text(str(m.get("commit", "n/a"))[:10] + (modified if m.get("commit_dirty") else ""))
     M["MachineCommand"] = tex_text(m.get("command", "n/a"))
     M["FclVersion"] = tex_text(m.get("packages", {}).get("libfcl-dev", "n/a"))
     M["ThesisMachine"] = tex_text(thesis.MACHINE)

@@ -154,3 +154,16 @@ def test_paper_uses_only_defined_macros(res, tmp_path):
     latex = {"IfFileExists"}  # LaTeX's own
     missing = sorted(used - defined - latex)
     assert not missing, missing
+
+
+def test_commit_names_its_local_changes(results_dir, tmp_path):
+    from analysis.load import Results
+    machine = os.path.join(results_dir, "machine.json")
+    with open(machine) as f:
+        m = json.load(f)
+    m.update(commit_dirty=True, local_changes=["ccd/MEASUREMENTS.md"])
+    with open(machine, "w") as f:
+        json.dump(m, f)
+    path = tmp_path / "numbers.tex"
+    numbers.write(Results(results_dir), str(path), results_dir)
+    assert "\\newcommand{\\MachineCommit}{0123456789 (modified: ccd/MEASUREMENTS.md)}" in path.read_text()
