@@ -223,7 +223,7 @@ BENCH_ALONE ?= fcl
 BENCH = $(BUILD_DIR)/bin/ccd-bench --models_dir=$(MODELS_DIR) --frames=$(SHOOT_FRAMES) \
   --models=torusknot.obj,golf.obj --reference_dir=$(BUILD_DIR)/bench-reference
 bench: build
-	rm -rf $(BENCH_DIR) && mkdir -p $(BENCH_DIR)
+	mkdir -p $(BENCH_DIR)
 	$(BENCH) --methods=$(BENCH_ALONE) --out=$(BENCH_DIR)/alone.csv --models_out=$(BENCH_DIR)/alone-models.csv
 	$(BENCH) --skip_methods=$(BENCH_ALONE) --rounds=$(ROUNDS) --out=$(BENCH_DIR)/rounds.csv \
 	  --models_out=$(BENCH_DIR)/rounds-models.csv
