@@ -189,7 +189,7 @@ Rss RssNode::rss() const {
   r.axes = axes();
   r.length[0] = length[0];
   r.length[1] = length[1];
-  r.corner = Vec3(center[0], center[1], center[2]) - 0.5 * (r.length[0] * r.axes.col(0) + r.length[1] * r.axes.col(1));
+  r.corner = center_point() - 0.5 * (r.length[0] * r.axes.col(0) + r.length[1] * r.axes.col(1));
   r.radius = radius;
   return r;
 }

@@ -8,7 +8,7 @@
 namespace ccd {
 
 PlacedNode::PlacedNode(const RssNode& n, const Pose* pose)
-    : node_(&n), pose_(pose), center_(n.center[0], n.center[1], n.center[2]), sphere_radius_(n.sphere_radius()) {
+    : node_(&n), pose_(pose), center_(n.center_point()), sphere_radius_(n.sphere_radius()) {
   if (pose != nullptr) center_ = pose->apply(center_);
 }
 

@@ -37,15 +37,14 @@ double OriginSupport::search(std::int32_t node) {
   // support of what lies below it.
   const std::int32_t c = n.first();
   const RssNode* child[2] = {&bvh_->node(c), &bvh_->node(c + 1)};
-  auto center_of = [](const RssNode& k) { return Vec3(k.center[0], k.center[1], k.center[2]); };
-  auto order_key = [&](const RssNode& k) { return k.is_leaf() ? leaf_support(k) : u_.dot(center_of(k)); };
+  auto order_key = [&](const RssNode& k) { return k.is_leaf() ? leaf_support(k) : u_.dot(k.center_point()); };
   const double key[2] = {order_key(*child[0]), order_key(*child[1])};
   const int first = key[0] >= key[1] ? 0 : 1, second = 1 - first;
   const double support = child[first]->is_leaf() ? key[first] : of(c + first);
   const RssNode& other = *child[second];
   if (other.is_leaf()) return std::max(support, key[second]);
   if (std::min<double>(other.radius_bound, key[second] + other.sphere_radius()) <= support) return support;
-  if (origin_ball_reach(other, other.axes(), center_of(other), u_) <= support) return support;
+  if (origin_ball_reach(other, other.axes(), other.center_point(), u_) <= support) return support;
   return std::max(support, of(c + second));
 }
 

@@ -659,7 +659,7 @@ std::int32_t node_near(const RssBvh& bvh, const Pose& place, const Vec3& near, d
   for (int tries = 0; tries < 200; ++tries, i = any(rng)) {
     const ccd::RssNode& n = bvh.node(i);
     if (n.sphere_radius() < max_radius &&
-        (place.apply(Vec3(n.center[0], n.center[1], n.center[2])) - near).norm() < n.sphere_radius() + 1.0)
+        (place.apply(n.center_point()) - near).norm() < n.sphere_radius() + 1.0)
       break;
   }
   return i;

@@ -156,8 +156,7 @@ bool SurfaceCrossing::crosses(const VertexTriple& face, const std::vector<std::i
   while (!stack_.empty()) {
     const ccd::RssNode& node = bvh_.node(stack_.back());
     stack_.pop_back();
-    const Vec3 node_centre(node.center[0], node.center[1], node.center[2]);
-    if ((node_centre - centre).norm() > node.sphere_radius() + radius + tolerance_) continue;
+    if ((node.center_point() - centre).norm() > node.sphere_radius() + radius + tolerance_) continue;
     if (!node.is_leaf()) {
       stack_.push_back(node.first());
       stack_.push_back(node.first() + 1);

@@ -50,6 +50,8 @@ struct RssNode {
   // rss().axes alone: columns e0, e1, normal. Inline: the queries rebuild the axes of
   // every node they test, and a call returned them through memory.
   Mat3 axes() const;
+  // `center` in double precision, as the queries compute with it.
+  Vec3 center_point() const { return Vec3(center[0], center[1], center[2]); }
   // A sphere about `center` that holds the whole volume: a cheap first test.
   double sphere_radius() const {
     return 0.5 * std::sqrt(double(length[0]) * length[0] + double(length[1]) * length[1]) + radius;
