@@ -4,6 +4,8 @@ import json
 import os
 import re
 
+import pytest
+
 from analysis import figures, numbers
 
 HERE = os.path.dirname(__file__)
@@ -156,14 +158,18 @@ def test_paper_uses_only_defined_macros(res, tmp_path):
     assert not missing, missing
 
 
-def test_commit_names_its_local_changes(results_dir, tmp_path):
+@pytest.mark.parametrize("changes, shown", [
+    (["ccd/MEASUREMENTS.md"], "0123456789 (modified: ccd/MEASUREMENTS.md)"),
+    (["a.md", "b.md", "c.md", "d.md"], "0123456789 (modified)"),  # more than three: not listed
+])
+def test_commit_names_its_local_changes(results_dir, tmp_path, changes, shown):
     from analysis.load import Results
     machine = os.path.join(results_dir, "machine.json")
     with open(machine) as f:
         m = json.load(f)
-    m.update(commit_dirty=True, local_changes=["ccd/MEASUREMENTS.md"])
+    m.update(commit_dirty=True, local_changes=changes)
     with open(machine, "w") as f:
         json.dump(m, f)
     path = tmp_path / "numbers.tex"
     numbers.write(Results(results_dir), str(path), results_dir)
-    assert "\\newcommand{\\MachineCommit}{0123456789 (modified: ccd/MEASUREMENTS.md)}" in path.read_text()
+    assert "\\newcommand{\\MachineCommit}{" + shown + "}" in path.read_text()
