@@ -24,15 +24,22 @@ void PlacedNode::place_axes() {
   has_axes_ = true;
 }
 
-double PlacedNode::origin_reach(const Vec3& origin, const Vec3& u, OriginSupport* support, double search_within) {
+double PlacedNode::origin_reach(const Vec3& origin, const Vec3& u, OriginSupport* supports, bool search,
+                                double search_within) {
   if (has_origin_reach_) return origin_reach_;
   has_origin_reach_ = true;
   const double rho = node_->radius_bound;
+  // A support found already, at this time or carried from the one searched, is as tight as
+  // the cut ball or nearly, and costs no roots.
+  double found;
+  if (supports != nullptr && !supports->empty() &&
+      supports->bound_along(*node_, pose_ != nullptr ? Vec3(pose_->rotation.transpose() * u) : u, &found))
+    return origin_reach_ = std::min(rho, found);
   if (!node_->hugs_origin_ball()) return origin_reach_ = rho;  // the ball alone: no cut worth its cost
   double reach = origin_ball_reach(*node_, axes(), center_ - origin, u);
   // Cut by its box the ball still reaches about as far: the node's surface passes through
   // the line, and only its vertices say how far it reaches.
-  if (support != nullptr && reach >= rho - search_within) reach = std::min(reach, support->of(*node_));
+  if (supports != nullptr && search && reach >= rho - search_within) reach = std::min(reach, supports->of(*node_));
   return origin_reach_ = reach;
 }
 
@@ -129,8 +136,9 @@ NodePairBound node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, 
     // there each node reaches no farther than its origin ball cut by its box. Of two curved
     // caps, the flat volumes overlap where the balls' cuts leave a gap.
     const Vec3& u = origin_line->direction;
-    const double reach_a_o = a.origin_reach(a_to_b.translation, u, origin_line->moving_support, cutoff);
-    const double reach_b_o = b.origin_reach(Vec3::Zero(), -u, origin_line->fixed_support, cutoff);
+    const bool search = origin_line->search_supports;
+    const double reach_a_o = a.origin_reach(a_to_b.translation, u, origin_line->moving_support, search, cutoff);
+    const double reach_b_o = b.origin_reach(Vec3::Zero(), -u, origin_line->fixed_support, search, cutoff);
     const double gap = origin_line->length - reach_a_o - reach_b_o;
     if (gap > best_gap) {
       best_gap = gap;

@@ -35,12 +35,14 @@ class PlacedNode {
   // How far the node reaches along unit axis u from its model origin (placed at `origin`),
   // by the ball of radius radius_bound about that origin cut by its volume's box
   // (origin_ball_reach); the ball alone, radius_bound, when the node does not hug it
-  // (RssNode::hugs_origin_ball). Where the cut ball reaches within `search_within` (the
-  // split distance of the pair asking) of the ball's radius, so that it could not keep the
-  // pair from being split, also by its vertices' exact support (`support`, along u in its
-  // model's frame; null: none). Computed once, for the first pair that asks: a node is placed
-  // for one time, whose origin line is the same for every pair.
-  double origin_reach(const Vec3& origin, const Vec3& u, OriginSupport* support, double search_within);
+  // (RssNode::hugs_origin_ball). With `supports` (its model's, along u in its model's frame
+  // at the time they were searched; null: none), by the support found for the node, in place
+  // of the cut ball (OriginSupport::bound_along); else, at the time they are searched
+  // (`search`) and where the cut ball reaches within `search_within` (the split distance of
+  // the pair asking) of the ball's radius, so that it could not keep the pair from being
+  // split, also by the support searched. Computed once, for the first pair that asks: a node
+  // is placed for one time, whose origin line is the same for every pair.
+  double origin_reach(const Vec3& origin, const Vec3& u, OriginSupport* supports, bool search, double search_within);
 
  private:
   void place_axes();
@@ -55,14 +57,16 @@ class PlacedNode {
 };
 
 // The line through the two models' origins at one time, from the moving one's towards the
-// fixed one's: unit direction and the origins' distance. At a time the search descends from
-// the root pair, also the exact supports of the two models' nodes along it (the moving
-// model's along `direction`, the fixed one's along its opposite; PlacedNode::origin_reach).
+// fixed one's: unit direction and the origins' distance. Also the exact supports of the two
+// models' nodes (the moving model's along `direction`, the fixed one's along its opposite;
+// PlacedNode::origin_reach): searched at a time the search descends from the root pair
+// (`search_supports`), and at the later times of that search those already found.
 struct OriginLine {
   Vec3 direction;
   double length;
   OriginSupport* moving_support = nullptr;
   OriginSupport* fixed_support = nullptr;
+  bool search_supports = true;
 };
 
 // How far node `n` reaches along unit axis u from its model origin, by the ball of radius

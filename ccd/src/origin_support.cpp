@@ -55,7 +55,16 @@ double OriginSupport::leaf_support(const RssNode& leaf) const {
   return support;
 }
 
-OriginSupport::Entry* OriginSupport::find(std::int32_t node) {
+bool OriginSupport::bound_along(const RssNode& n, const Vec3& w, double* bound) const {
+  if (used_ == 0) return false;
+  const Entry* e = find(index(n));
+  if (e->direction != direction_) return false;
+  const Vec3 d = w - u_;
+  *bound = e->support + d.dot(n.center_point()) + n.sphere_radius() * d.norm();
+  return true;
+}
+
+const OriginSupport::Entry* OriginSupport::find(std::int32_t node) const {
   const std::size_t mask = table_.size() - 1;
   for (std::size_t i = static_cast<std::size_t>(node) * 2654435761u & mask;; i = (i + 1) & mask)
     if (table_[i].direction != direction_ || table_[i].node == node) return &table_[i];

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "ccd/bvh.h"
@@ -24,7 +25,15 @@ class OriginSupport {
   // A new direction: unit `u`, in the model's own frame.
   void reset(const RssBvh& bvh, const Vec3& u);
   // Node `n` (of the model reset with): max of u.x over its vertices.
-  double of(const RssNode& n) { return of(static_cast<std::int32_t>(&n - bvh_->nodes().data())); }
+  double of(const RssNode& n) { return of(index(n)); }
+  // An upper bound on node `n`'s support along unit `w` (its model's frame) from the support
+  // already found for it along `u`, without a search; false where none was found. A support
+  // is sublinear, h(u + d) <= h(u) + h(d), and the node's vertices lie in its bounding sphere
+  // (centre c, radius r), so h(w) <= h(u) + (w - u).c + r |w - u|: h(u) itself along u, and
+  // valid along the origin line of a later time, whose direction has moved from u.
+  bool bound_along(const RssNode& n, const Vec3& w, double* bound) const;
+  // Whether no support has been found along `u`: then bound_along finds none.
+  bool empty() const { return used_ == 0; }
   // The table's bytes, kept between queries.
   std::size_t memory_bytes() const { return table_.capacity() * sizeof(Entry); }
 
@@ -34,10 +43,12 @@ class OriginSupport {
     std::uint32_t direction;  // the direction it was found for (direction_)
     double support;
   };
+  std::int32_t index(const RssNode& n) const { return static_cast<std::int32_t>(&n - bvh_->nodes().data()); }
   double of(std::int32_t node);
   double search(std::int32_t node);
   double leaf_support(const RssNode& leaf) const;
-  Entry* find(std::int32_t node);  // its slot, or the empty one where it would go
+  const Entry* find(std::int32_t node) const;  // its slot, or the empty one where it would go
+  Entry* find(std::int32_t node) { return const_cast<Entry*>(std::as_const(*this).find(node)); }
   void grow();
 
   const RssBvh* bvh_ = nullptr;

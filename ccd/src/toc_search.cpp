@@ -133,11 +133,19 @@ class TocSearch {
   // descends from the root pair (the first, and after a restart): there every pair about
   // the line is split from the root down, each node reaching its ball's full radius, and a
   // search over one tree at a time costs less than the pairs it spares. Later times start
-  // from small pairs, which the searches would cost more than they save.
+  // from small pairs, which the searches would cost more than they save; there the supports
+  // found at that time still bound their nodes' reach along the line (bound_along).
   void search_supports(bool from_root) {
-    const bool search = from_root && options_.origin_line && options_.origin_support && origin_line_.length > 0.0;
+    if (!from_root) {
+      if (!origin_line_.search_supports) return;  // the later times keep what the first set
+      origin_line_.search_supports = false;
+      if (supports_[0].empty() && supports_[1].empty()) origin_line_.moving_support = origin_line_.fixed_support = nullptr;
+      return;
+    }
+    const bool search = options_.origin_line && options_.origin_support && origin_line_.length > 0.0;
     origin_line_.moving_support = search ? &supports_[0] : nullptr;
     origin_line_.fixed_support = search ? &supports_[1] : nullptr;
+    origin_line_.search_supports = search;
     if (!search) return;
     // The moving model's vertices x reach u.(R x) from its origin: along R^T u in its frame.
     supports_[0].reset(a_, pose_.rotation.transpose() * origin_line_.direction);

@@ -730,6 +730,85 @@ TEST(OriginSupport, IsTheGreatestReachOfANodesVertices) {
   }
 }
 
+TEST(OriginSupport, BoundAlongAnotherDirectionHoldsTheNodesVertices) {
+  // A support found along u bounds the node's vertices along any other unit w (its value
+  // itself along u), and nothing is carried from an earlier direction or for a node not
+  // found: on a bumpy sphere, directions a little or far away from u.
+  const Mesh m = sphere_mesh(10.0, 24, 32, 0.05);
+  const RssBvh bvh(m);
+  const TreeWalk w = walk(bvh);
+  const auto nodes = static_cast<std::int32_t>(bvh.nodes().size());
+  std::mt19937 rng(717);
+  std::uniform_int_distribution<std::int32_t> any(0, nodes - 1);
+  ccd::OriginSupport support;
+  int carried = 0;
+  for (int d = 0; d < 100; ++d) {
+    const Vec3 u = random_unit_vector(rng);
+    support.reset(bvh, u);
+    double bound = 0.0;
+    ASSERT_TRUE(support.empty());
+    ASSERT_FALSE(support.bound_along(bvh.node(any(rng)), u, &bound)) << "a support carried from another direction";
+    const std::int32_t i = any(rng);
+    const double found = support.of(bvh.node(i));
+    ASSERT_TRUE(support.bound_along(bvh.node(i), u, &bound));
+    EXPECT_EQ(bound, found);
+    for (const double tilt : {1e-4, 1e-2, 0.3, 2.0}) {
+      const Vec3 other = (u + tilt * random_unit_vector(rng)).normalized();
+      ASSERT_TRUE(support.bound_along(bvh.node(i), other, &bound));
+      EXPECT_GE(bound, brute_support(bvh, w, i, other) - 1e-12) << "direction " << d << ", node " << i;
+      ++carried;
+    }
+  }
+  EXPECT_EQ(carried, 400);
+}
+
+TEST(NodePairBound, SupportsCarriedToALaterTimeKeepTheOriginLineASlab) {
+  // Supports searched at one pose, used without a search at a pose a little later (turned
+  // and moved, as the search's later times are): the origin line is still a true slab
+  // below the exact distance, and it often separates pairs the cut balls alone do not.
+  const Mesh m = sphere_mesh(10.0, 24, 32, 0.05);
+  const RssBvh a(m), b(m);
+  const TreeWalk wa = walk(a), wb = walk(b);
+  std::mt19937 rng(818);
+  std::uniform_real_distribution<double> gap(-0.1, 0.1);
+  ccd::OriginSupport support_a, support_b;
+  int separated = 0, wider = 0;
+  for (int i = 0; i < 2000; ++i) {
+    SCOPED_TRACE("case " + std::to_string(i));
+    const Pose searched = [&] {
+      Pose p = random_pose(rng, 1.0);
+      p.translation = random_unit_vector(rng) * (a.origin_sphere_radius() + b.origin_sphere_radius() + gap(rng));
+      return p;
+    }();
+    const Vec3 u0 = -searched.translation.normalized();
+    support_a.reset(a, searched.rotation.transpose() * u0);
+    support_b.reset(b, -u0);
+    const Vec3 contact = 0.5 * searched.translation;
+    // Supports found as the search finds them: for nodes about the line, and below them.
+    for (int k = 0; k < 8; ++k) {
+      support_a.of(a.node(node_near(a, searched, contact, INFINITY, rng)));
+      support_b.of(b.node(node_near(b, Pose(), contact, INFINITY, rng)));
+    }
+    Pose later = searched;
+    later.rotation = Eigen::AngleAxisd(uniform(rng, 0.0, 0.05), random_unit_vector(rng)) * searched.rotation;
+    later.translation += random_vector(rng, 0.05);
+    const Vec3 u = -later.translation.normalized();
+    const ccd::OriginLine cut{u, later.translation.norm()};
+    const ccd::OriginLine carried{u, later.translation.norm(), &support_a, &support_b, false};
+    const std::int32_t ia = node_near(a, later, contact, INFINITY, rng), ib = node_near(b, Pose(), contact, INFINITY, rng);
+    const double split_distance = 0.01 * (a.node(ia).sphere_radius() + b.node(ib).sphere_radius());
+    ccd::PlacedNode pa(a.node(ia), &later), pb(b.node(ib), nullptr);
+    const ccd::SlabBound without = ccd::node_pair_bound(pa, pb, later, split_distance, false, true, &cut).slab;
+    ccd::PlacedNode qa(a.node(ia), &later), qb(b.node(ib), nullptr);
+    const ccd::SlabBound with = ccd::node_pair_bound(qa, qb, later, split_distance, false, true, &carried).slab;
+    if (!expect_slab_below_exact(with, a, wa, ia, later, b, wb, ib)) continue;
+    ++separated;
+    wider += with.distance > without.distance + 1e-9;
+  }
+  EXPECT_GT(separated, 300);
+  EXPECT_GT(wider, 100) << "the carried supports never widened the origin line";
+}
+
 TEST(NodePairBound, OriginSupportKeepsTheOriginLineASlabAndWidensIt) {
   // The origin line with each node's exact support along it, where the cut ball reaches
   // within the pair's split distance of the ball: never narrower than with the cut balls
