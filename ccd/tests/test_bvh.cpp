@@ -730,6 +730,30 @@ TEST(OriginSupport, IsTheGreatestReachOfANodesVertices) {
   }
 }
 
+// A pose of model `a` turned at random, its origin where the two models' origin spheres are
+// `gap` apart (negative: overlapping), in a random direction from `b`'s.
+Pose pose_at_sphere_gap(const RssBvh& a, const RssBvh& b, double gap, std::mt19937& rng) {
+  Pose pose = random_pose(rng, 1.0);
+  pose.translation = random_unit_vector(rng) * (a.origin_sphere_radius() + b.origin_sphere_radius() + gap);
+  return pose;
+}
+
+// One node pair's bound with the origin line's cut balls alone and with `line`'s supports,
+// each from nodes placed afresh (a placed node keeps its reach for the line it was asked
+// along), at a split distance of a hundredth of the spheres' radii, as the search's.
+struct OriginLineBounds {
+  ccd::SlabBound cut, with_supports;
+};
+OriginLineBounds origin_line_bounds(const RssBvh& a, std::int32_t ia, const RssBvh& b, std::int32_t ib,
+                                    const Pose& pose, const ccd::OriginLine& line) {
+  const double split_distance = 0.01 * (a.node(ia).sphere_radius() + b.node(ib).sphere_radius());
+  const ccd::OriginLine cut{line.direction, line.length};
+  ccd::PlacedNode pa(a.node(ia), &pose), pb(b.node(ib), nullptr);
+  ccd::PlacedNode qa(a.node(ia), &pose), qb(b.node(ib), nullptr);
+  return {ccd::node_pair_bound(pa, pb, pose, split_distance, false, true, &cut).slab,
+          ccd::node_pair_bound(qa, qb, pose, split_distance, false, true, &line).slab};
+}
+
 TEST(OriginSupport, BoundAlongAnotherDirectionHoldsTheNodesVertices) {
   // A support found along u bounds the node's vertices along any other unit w (its value
   // itself along u), and nothing is carried from an earlier direction or for a node not
@@ -775,11 +799,7 @@ TEST(NodePairBound, SupportsCarriedToALaterTimeKeepTheOriginLineASlab) {
   int separated = 0, wider = 0;
   for (int i = 0; i < 2000; ++i) {
     SCOPED_TRACE("case " + std::to_string(i));
-    const Pose searched = [&] {
-      Pose p = random_pose(rng, 1.0);
-      p.translation = random_unit_vector(rng) * (a.origin_sphere_radius() + b.origin_sphere_radius() + gap(rng));
-      return p;
-    }();
+    const Pose searched = pose_at_sphere_gap(a, b, gap(rng), rng);
     const Vec3 u0 = -searched.translation.normalized();
     support_a.reset(a, searched.rotation.transpose() * u0);
     support_b.reset(b, -u0);
@@ -792,18 +812,12 @@ TEST(NodePairBound, SupportsCarriedToALaterTimeKeepTheOriginLineASlab) {
     Pose later = searched;
     later.rotation = Eigen::AngleAxisd(uniform(rng, 0.0, 0.05), random_unit_vector(rng)) * searched.rotation;
     later.translation += random_vector(rng, 0.05);
-    const Vec3 u = -later.translation.normalized();
-    const ccd::OriginLine cut{u, later.translation.norm()};
-    const ccd::OriginLine carried{u, later.translation.norm(), &support_a, &support_b, false};
+    const ccd::OriginLine carried{-later.translation.normalized(), later.translation.norm(), &support_a, &support_b, false};
     const std::int32_t ia = node_near(a, later, contact, INFINITY, rng), ib = node_near(b, Pose(), contact, INFINITY, rng);
-    const double split_distance = 0.01 * (a.node(ia).sphere_radius() + b.node(ib).sphere_radius());
-    ccd::PlacedNode pa(a.node(ia), &later), pb(b.node(ib), nullptr);
-    const ccd::SlabBound without = ccd::node_pair_bound(pa, pb, later, split_distance, false, true, &cut).slab;
-    ccd::PlacedNode qa(a.node(ia), &later), qb(b.node(ib), nullptr);
-    const ccd::SlabBound with = ccd::node_pair_bound(qa, qb, later, split_distance, false, true, &carried).slab;
-    if (!expect_slab_below_exact(with, a, wa, ia, later, b, wb, ib)) continue;
+    const OriginLineBounds bounds = origin_line_bounds(a, ia, b, ib, later, carried);
+    if (!expect_slab_below_exact(bounds.with_supports, a, wa, ia, later, b, wb, ib)) continue;
     ++separated;
-    wider += with.distance > without.distance + 1e-9;
+    wider += bounds.with_supports.distance > bounds.cut.distance + 1e-9;
   }
   EXPECT_GT(separated, 300);
   EXPECT_GT(wider, 100) << "the carried supports never widened the origin line";
@@ -826,24 +840,18 @@ TEST(NodePairBound, OriginSupportKeepsTheOriginLineASlabAndWidensIt) {
   int separated = 0, wider = 0;
   for (int i = 0; i < 3000; ++i) {
     SCOPED_TRACE("case " + std::to_string(i));
-    Pose pose = random_pose(rng, 1.0);
-    pose.translation = random_unit_vector(rng) * (a.origin_sphere_radius() + b.origin_sphere_radius() + gap(rng));
+    const Pose pose = pose_at_sphere_gap(a, b, gap(rng), rng);
     const Vec3 u = -pose.translation.normalized();
     support_a.reset(a, pose.rotation.transpose() * u);
     support_b.reset(b, -u);
-    const ccd::OriginLine cut{u, pose.translation.norm()};
     const ccd::OriginLine exact{u, pose.translation.norm(), &support_a, &support_b};
     // Half the pairs about the line, where the two come close, the others anywhere: the
     // bound must hold for them too.
     const Vec3 contact = 0.5 * pose.translation;
     const std::int32_t ia = i % 2 == 0 ? node_near(a, pose, contact, INFINITY, rng) : any_node(a);
     const std::int32_t ib = i % 2 == 0 ? node_near(b, Pose(), contact, INFINITY, rng) : any_node(b);
-    const double split_distance = 0.01 * (a.node(ia).sphere_radius() + b.node(ib).sphere_radius());
-    ccd::PlacedNode pa(a.node(ia), &pose), pb(b.node(ib), nullptr);
-    const ccd::SlabBound without = ccd::node_pair_bound(pa, pb, pose, split_distance, false, true, &cut).slab;
-    ccd::PlacedNode qa(a.node(ia), &pose), qb(b.node(ib), nullptr);  // placed again: reaches are kept a placement
-    const ccd::SlabBound with = ccd::node_pair_bound(qa, qb, pose, split_distance, false, true, &exact).slab;
-    expect_added_axis_holds(without, with, a, wa, ia, pose, b, wb, ib, &separated, &wider);
+    const OriginLineBounds bounds = origin_line_bounds(a, ia, b, ib, pose, exact);
+    expect_added_axis_holds(bounds.cut, bounds.with_supports, a, wa, ia, pose, b, wb, ib, &separated, &wider);
   }
   EXPECT_GT(separated, 1000);
   EXPECT_GT(wider, 100) << "the exact supports never widened the origin line";
