@@ -730,6 +730,13 @@ TEST(OriginSupport, IsTheGreatestReachOfANodesVertices) {
   }
 }
 
+// Two bumpy spheres (nodes that hug their origin balls: the origin line's case) and their
+// trees' walks.
+struct BumpySpherePair {
+  RssBvh a{sphere_mesh(10.0, 24, 32, 0.05)}, b{sphere_mesh(10.0, 24, 32, 0.05)};
+  TreeWalk wa = walk(a), wb = walk(b);
+};
+
 // A pose of model `a` turned at random, its origin where the two models' origin spheres are
 // `gap` apart (negative: overlapping), in a random direction from `b`'s.
 Pose pose_at_sphere_gap(const RssBvh& a, const RssBvh& b, double gap, std::mt19937& rng) {
@@ -790,9 +797,8 @@ TEST(NodePairBound, SupportsCarriedToALaterTimeKeepTheOriginLineASlab) {
   // Supports searched at one pose, used without a search at a pose a little later (turned
   // and moved, as the search's later times are): the origin line is still a true slab
   // below the exact distance, and it often separates pairs the cut balls alone do not.
-  const Mesh m = sphere_mesh(10.0, 24, 32, 0.05);
-  const RssBvh a(m), b(m);
-  const TreeWalk wa = walk(a), wb = walk(b);
+  const BumpySpherePair spheres;
+  const auto& [a, b, wa, wb] = spheres;
   std::mt19937 rng(818);
   std::uniform_real_distribution<double> gap(-0.1, 0.1);
   ccd::OriginSupport support_a, support_b;
@@ -828,9 +834,8 @@ TEST(NodePairBound, OriginSupportKeepsTheOriginLineASlabAndWidensIt) {
   // within the pair's split distance of the ball: never narrower than with the cut balls
   // alone, still a true slab below the exact distance, and, between two bumpy spheres
   // about where their bounding spheres touch (or a little past it), often wider.
-  const Mesh m = sphere_mesh(10.0, 24, 32, 0.05);
-  const RssBvh a(m), b(m);
-  const TreeWalk wa = walk(a), wb = walk(b);
+  const BumpySpherePair spheres;
+  const auto& [a, b, wa, wb] = spheres;
   std::mt19937 rng(808);
   std::uniform_real_distribution<double> gap(-0.2, 0.1);
   auto any_node = [&](const RssBvh& bvh) {
