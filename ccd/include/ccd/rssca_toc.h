@@ -35,7 +35,8 @@ struct RssCaTocOptions {
   bool origin_line = true;
   // With the origin line, at a time the search descends from the root pair: a node whose
   // cut ball reaches about as far as its ball (within the pair's split distance) reaches
-  // only as far as its vertices' exact support, searched over its subtree (origin_support.h;
+  // only as far as its vertices' exact support, searched over its subtree; at that search's
+  // later times, the supports found then, carried to the line's new direction (origin_support.h;
   // ccd/README.md, "The exact supports along the origin line").
   bool origin_support = true;
   bool exact_rss = false;      // the exact RSS distance where the cheap bounds would split a pair
