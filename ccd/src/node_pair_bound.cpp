@@ -30,7 +30,8 @@ double PlacedNode::origin_reach(const Vec3& origin, const Vec3& u, OriginSupport
   has_origin_reach_ = true;
   const double rho = node_->radius_bound;
   // A support found already, at this time or carried from the one searched, is as tight as
-  // the cut ball or nearly, and costs no roots.
+  // the cut ball or nearly, and costs no roots. (An empty table is skipped before the
+  // direction is taken into the model's frame: most models never find a support.)
   double found;
   if (supports != nullptr && !supports->empty() &&
       supports->bound_along(*node_, pose_ != nullptr ? Vec3(pose_->rotation.transpose() * u) : u, &found))

@@ -136,10 +136,8 @@ class TocSearch {
   // from small pairs, which the searches would cost more than they save; there the supports
   // found at that time still bound their nodes' reach along the line (bound_along).
   void search_supports(bool from_root) {
-    if (!from_root) {
-      if (!origin_line_.search_supports) return;  // the later times keep what the first set
+    if (!from_root) {  // the tables of the last search stay, for their supports found
       origin_line_.search_supports = false;
-      if (supports_[0].empty() && supports_[1].empty()) origin_line_.moving_support = origin_line_.fixed_support = nullptr;
       return;
     }
     const bool search = options_.origin_line && options_.origin_support && origin_line_.length > 0.0;
