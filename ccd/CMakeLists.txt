@@ -20,9 +20,13 @@ add_library(ccd
   src/rssca_toc.cpp
   src/toc_search.cpp
   src/method_settings.cpp
+  src/convex_hull.cpp
+  src/convex_support.cpp
+  src/gjk_distance.cpp
 )
+find_package(Qhull REQUIRED CONFIG)  # convex hulls (convex_hull.h)
 target_include_directories(ccd PUBLIC include)
-target_link_libraries(ccd PUBLIC Eigen3::Eigen PRIVATE assimp::assimp)
+target_link_libraries(ccd PUBLIC Eigen3::Eigen PRIVATE assimp::assimp Qhull::qhull_r)
 
 if(CCD_BUILD_TESTS)
   add_subdirectory(tests)

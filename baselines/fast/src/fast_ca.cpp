@@ -45,7 +45,7 @@ FastCa::Evaluated FastCa::evaluate(const FrontPair& pair, const ccd::Pose& a_to_
   const HullNode& na = moving_.tree->node(pair.a);
   const HullNode& nb = fixed_.tree->node(pair.b);
   Evaluated e{pair, 0.0, Vec3::Zero(), 0.0};
-  const GjkResult g = gjk_distance(moving_.tree->convex_vertices(na), a_to_b.rotation, a_to_b.translation,
+  const ccd::GjkResult g = ccd::gjk_distance(moving_.tree->convex_vertices(na), a_to_b.rotation, a_to_b.translation,
                                    fixed_.tree->convex_vertices(nb),
                                    e.pair.simplex, guess, 0.01 * threshold_);
   ++stats.bv_tests;

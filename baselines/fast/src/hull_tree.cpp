@@ -6,7 +6,7 @@
 #include <ostream>
 #include <stdexcept>
 
-#include "fast/convex_hull.h"
+#include "ccd/convex_hull.h"
 
 namespace fast {
 namespace {
@@ -29,7 +29,7 @@ BuildNode hull_node(const WeldedMesh& mesh, std::vector<std::int32_t> ids) {
   std::vector<Vec3> points(ids.size());
   for (std::size_t i = 0; i < ids.size(); ++i) points[i] = mesh.vertices[ids[i]];
   BuildNode n;
-  const ConvexHull hull = convex_hull(points);
+  const ccd::ConvexHull hull = ccd::convex_hull(points);
   for (std::int32_t k : hull.vertices) n.hull.push_back(ids[k]);
   if (hull.full_dimensional) {
     // The edges of the triangulated boundary, as indices into the (sorted) vertex list.

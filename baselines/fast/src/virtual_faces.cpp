@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "ccd/triangle_distance.h"
-#include "fast/convex_hull.h"
+#include "ccd/convex_hull.h"
 
 namespace fast {
 namespace {
@@ -74,7 +74,7 @@ std::vector<VertexTriple> hull_faces(const WeldedMesh& mesh, const std::vector<s
   if (vertices.size() < 3) return {};
   std::vector<Vec3> points(vertices.size());
   for (std::size_t i = 0; i < vertices.size(); ++i) points[i] = mesh.vertices[vertices[i]];
-  const ConvexHull hull = convex_hull(points);
+  const ccd::ConvexHull hull = ccd::convex_hull(points);
   if (!hull.full_dimensional) return flat_hull_fan(mesh, vertices);
   std::vector<VertexTriple> faces;
   for (const auto& f : hull.facets) faces.push_back({vertices[f[0]], vertices[f[1]], vertices[f[2]]});

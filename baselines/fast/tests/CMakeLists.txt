@@ -6,7 +6,6 @@ add_executable(fast_tests
   decomposition_test.cpp
   virtual_faces_test.cpp
   support_test.cpp
-  gjk_test.cpp
   fast_ca_test.cpp
 )
 target_link_libraries(fast_tests PRIVATE baselines_fast ccd_test_support GTest::gtest_main)

@@ -6,7 +6,7 @@
 
 #include "fast/convex_decomposition.h"
 #include "fast/hull_tree.h"
-#include "fast/support.h"
+#include "ccd/convex_support.h"
 #include "test_support.h"
 
 namespace {
@@ -22,19 +22,19 @@ TEST(Support, HillClimbingEqualsBruteForceOnLargeHulls) {
     int climbing = 0;
     for (std::size_t i = 0; i < tree.node_count(); ++i) {
       const fast::HullNode& n = tree.node(static_cast<std::int32_t>(i));
-      const fast::ConvexVertices set = tree.convex_vertices(n);
+      const ccd::ConvexVertices set = tree.convex_vertices(n);
       if (set.adjacency_start == nullptr) {
         EXPECT_LT(n.vertex_count, fast::kHillClimbingMinVertices);
         continue;
       }
       ++climbing;
       EXPECT_GE(n.vertex_count, fast::kHillClimbingMinVertices);
-      const fast::ConvexVertices scan{set.points, set.count};
+      const ccd::ConvexVertices scan{set.points, set.count};
       for (int k = 0; k < 50; ++k) {
         const Vec3 dir(g(rng), g(rng), g(rng));
         const std::int32_t start = static_cast<std::int32_t>(rng() % static_cast<unsigned>(set.count));
-        const std::int32_t climbed = fast::support(set, dir, start);
-        const std::int32_t best = fast::support(scan, dir);
+        const std::int32_t climbed = ccd::support(set, dir, start);
+        const std::int32_t best = ccd::support(scan, dir);
         ASSERT_GE(climbed, 0);
         ASSERT_LT(climbed, set.count);
         EXPECT_NEAR(set.points[climbed].dot(dir), set.points[best].dot(dir), 1e-12 * dir.norm())

@@ -12,7 +12,7 @@
 #include "ccd/mesh.h"
 #include "ccd/motion_bound.h"
 #include "ccd/triangle_distance.h"
-#include "fast/gjk_distance.h"
+#include "ccd/gjk_distance.h"
 #include "fast/preprocess.h"
 
 namespace fast {
@@ -46,7 +46,7 @@ class FastCa final : public ccd::CcdMethod {
  private:
   struct FrontPair {
     std::int32_t a, b;  // nodes of the moving and the fixed tree
-    GjkSimplex simplex;  // GJK's warm start for the next iteration
+    ccd::GjkSimplex simplex;  // GJK's warm start for the next iteration
   };
   struct Evaluated {
     FrontPair pair;

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "fast/convex_decomposition.h"
-#include "fast/support.h"
+#include "ccd/convex_support.h"
 
 namespace fast {
 
@@ -39,7 +39,7 @@ class HullTree {
   std::size_t leaf_count() const { return (nodes_.size() + 1) / 2; }
   const ccd::Vec3* hull_vertices(const HullNode& n) const { return hull_vertices_.data() + n.first_vertex; }
   // The node's hull for GJK, with its adjacency when it has one.
-  ConvexVertices convex_vertices(const HullNode& n) const {
+  ccd::ConvexVertices convex_vertices(const HullNode& n) const {
     const bool climbs = adjacency_start_[n.first_vertex + n.vertex_count] > adjacency_start_[n.first_vertex];
     return {hull_vertices(n), n.vertex_count, climbs ? adjacency_start_.data() + n.first_vertex : nullptr,
             climbs ? adjacency_.data() : nullptr};

@@ -7,8 +7,8 @@
 
 #include "ccd/motion.h"
 #include "ccd/triangle_distance.h"
-#include "fast/convex_hull.h"
-#include "fast/gjk_distance.h"
+#include "ccd/convex_hull.h"
+#include "ccd/gjk_distance.h"
 
 namespace {
 
@@ -16,7 +16,7 @@ using ccd::Vec3;
 
 struct Cloud {
   std::vector<Vec3> points;
-  fast::ConvexHull hull;
+  ccd::ConvexHull hull;
   std::vector<Vec3> vertices;  // the hull's vertices, what GJK gets
 };
 
@@ -26,7 +26,7 @@ Cloud random_cloud(std::mt19937& rng) {
   Cloud c;
   const Vec3 scale(0.2 + std::abs(u(rng)), 0.2 + std::abs(u(rng)), 0.2 + std::abs(u(rng)));
   for (int i = n(rng); i > 0; --i) c.points.push_back(Vec3(u(rng), u(rng), u(rng)).cwiseProduct(scale));
-  c.hull = fast::convex_hull(c.points);
+  c.hull = ccd::convex_hull(c.points);
   for (std::int32_t v : c.hull.vertices) c.vertices.push_back(c.points[v]);
   return c;
 }
@@ -69,7 +69,7 @@ ccd::Pose random_pose(std::mt19937& rng, double offset) {
 }
 
 // Checks one answer: a lower bound within the tolerance, and the half-spaces along n.
-void expect_valid(const fast::GjkResult& r, const Cloud& a, const ccd::Pose& pose, const Cloud& b, double tol) {
+void expect_valid(const ccd::GjkResult& r, const Cloud& a, const ccd::Pose& pose, const Cloud& b, double tol) {
   const double exact = brute_distance(a, pose, b);
   EXPECT_LE(r.lower_bound, exact + 1e-9);
   EXPECT_GE(r.lower_bound, exact - tol - 2e-3 * exact);
@@ -92,19 +92,19 @@ TEST(Gjk, MatchesBruteForceAndWarmStartsFromTheLastSimplex) {
     const Cloud a = random_cloud(rng), b = random_cloud(rng);
     ASSERT_TRUE(a.hull.full_dimensional && b.hull.full_dimensional);
     ccd::Pose pose = random_pose(rng, offset(rng));
-    const fast::ConvexVertices va{a.vertices.data(), static_cast<std::int32_t>(a.vertices.size())};
-    const fast::ConvexVertices vb{b.vertices.data(), static_cast<std::int32_t>(b.vertices.size())};
-    fast::GjkSimplex simplex;
-    const fast::GjkResult cold = fast::gjk_distance(va, pose.rotation, pose.translation, vb, simplex, Vec3::UnitX(), tol);
+    const ccd::ConvexVertices va{a.vertices.data(), static_cast<std::int32_t>(a.vertices.size())};
+    const ccd::ConvexVertices vb{b.vertices.data(), static_cast<std::int32_t>(b.vertices.size())};
+    ccd::GjkSimplex simplex;
+    const ccd::GjkResult cold = ccd::gjk_distance(va, pose.rotation, pose.translation, vb, simplex, Vec3::UnitX(), tol);
     expect_valid(cold, a, pose, b, tol);
     (cold.lower_bound > 0.0 ? separated : overlapping)++;
     // A small motion, as between two CA iterations: the warm start from the simplex.
     const ccd::Pose nudge = random_pose(rng, 0.01);
     pose.rotation = Eigen::AngleAxisd(0.01, nudge.rotation.col(0)).toRotationMatrix() * pose.rotation;
     pose.translation += nudge.translation;
-    fast::GjkSimplex fresh;
-    cold_iterations += fast::gjk_distance(va, pose.rotation, pose.translation, vb, fresh, Vec3::UnitX(), tol).iterations;
-    const fast::GjkResult warm = fast::gjk_distance(va, pose.rotation, pose.translation, vb, simplex, Vec3::UnitX(), tol);
+    ccd::GjkSimplex fresh;
+    cold_iterations += ccd::gjk_distance(va, pose.rotation, pose.translation, vb, fresh, Vec3::UnitX(), tol).iterations;
+    const ccd::GjkResult warm = ccd::gjk_distance(va, pose.rotation, pose.translation, vb, simplex, Vec3::UnitX(), tol);
     expect_valid(warm, a, pose, b, tol);
     warm_iterations += warm.iterations;
   }
@@ -113,19 +113,62 @@ TEST(Gjk, MatchesBruteForceAndWarmStartsFromTheLastSimplex) {
   EXPECT_LT(warm_iterations, cold_iterations);
 }
 
+TEST(Gjk, StopsWhenTheBoundsDecideAgainstAValueOverIndexedSets) {
+  // The hull bound's use: sets picked from a larger vertex array by index (repeats and
+  // all), and a stop once the distance is known to be above or at most a value. The answer
+  // stays a lower bound with its half-spaces, and decides the comparison it was asked.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> offset(0.0, 4.0), fraction(0.2, 1.5);
+  int above = 0, at_most = 0;
+  long decided_iterations = 0, full_iterations = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Cloud a = random_cloud(rng), b = random_cloud(rng);
+    const ccd::Pose pose = random_pose(rng, offset(rng));
+    // Each hull vertex listed twice, out of order, as indices into the cloud's points.
+    std::vector<std::int32_t> ia, ib;
+    for (int pass = 0; pass < 2; ++pass) {
+      ia.insert(ia.end(), a.hull.vertices.rbegin(), a.hull.vertices.rend());
+      ib.insert(ib.end(), b.hull.vertices.begin(), b.hull.vertices.end());
+    }
+    const ccd::ConvexVertices va{a.points.data(), static_cast<std::int32_t>(ia.size()), nullptr, nullptr, ia.data()};
+    const ccd::ConvexVertices vb{b.points.data(), static_cast<std::int32_t>(ib.size()), nullptr, nullptr, ib.data()};
+    const double exact = brute_distance(a, pose, b);
+    const double value = fraction(rng) * exact;
+    ccd::GjkSimplex s1, s2;
+    const ccd::GjkResult decided =
+        ccd::gjk_distance(va, pose.rotation, pose.translation, vb, s1, Vec3::UnitX(), 0.25 * value, value);
+    const ccd::GjkResult full = ccd::gjk_distance(va, pose.rotation, pose.translation, vb, s2, Vec3::UnitX(), 1e-9);
+    expect_valid(decided, a, pose, b, INFINITY);  // a lower bound with its half-spaces, however loose
+    expect_valid(full, a, pose, b, 1e-9);
+    decided_iterations += decided.iterations;
+    full_iterations += full.iterations;
+    if (decided.lower_bound > value) {
+      ++above;
+    } else if (exact > value * (1.0 + 1e-9)) {
+      // Not shown above: GJK stopped by its own gap, a quarter of the value, or 1e-3.
+      EXPECT_LE(exact - decided.lower_bound, 0.25 * value + 1e-3 * exact + 1e-9);
+    } else {
+      ++at_most;
+    }
+  }
+  EXPECT_GT(above, 50);
+  EXPECT_GT(at_most, 50);
+  EXPECT_LT(decided_iterations, full_iterations);
+}
+
 TEST(Gjk, FlatAndTinySetsKeepEveryDistinctPoint) {
   const std::vector<Vec3> square{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 0}, {1, 0, 0}};
-  const fast::ConvexHull flat = fast::convex_hull(square);
+  const ccd::ConvexHull flat = ccd::convex_hull(square);
   EXPECT_FALSE(flat.full_dimensional);
   EXPECT_EQ(flat.vertices.size(), 5u);
   const std::vector<Vec3> segment{{0, 0, 0}, {1, 2, 3}};
-  EXPECT_EQ(fast::convex_hull(segment).vertices.size(), 2u);
+  EXPECT_EQ(ccd::convex_hull(segment).vertices.size(), 2u);
   // GJK on the flat square against a point above its middle.
   const Vec3 apex(0.5, 0.5, 2.0);
   std::vector<Vec3> sq;
   for (std::int32_t i : flat.vertices) sq.push_back(square[i]);
-  fast::GjkSimplex s;
-  const fast::GjkResult r = fast::gjk_distance({sq.data(), static_cast<std::int32_t>(sq.size())}, ccd::Mat3::Identity(),
+  ccd::GjkSimplex s;
+  const ccd::GjkResult r = ccd::gjk_distance({sq.data(), static_cast<std::int32_t>(sq.size())}, ccd::Mat3::Identity(),
                                                Vec3::Zero(), {&apex, 1}, s, Vec3::UnitX(), 1e-9);
   EXPECT_NEAR(r.lower_bound, 2.0, 1e-6);
   EXPECT_NEAR(r.normal.z(), 1.0, 1e-6);

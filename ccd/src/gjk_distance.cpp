@@ -1,11 +1,9 @@
-#include "fast/gjk_distance.h"
+#include "ccd/gjk_distance.h"
 
 #include <cmath>
 
-namespace fast {
+namespace ccd {
 namespace {
-
-using ccd::Vec3;
 
 constexpr int kMaxIterations = 64;
 
@@ -143,11 +141,12 @@ Vec3 closest_to_origin(Simplex& s) {
 
 }  // namespace
 
-GjkResult gjk_distance(const ConvexVertices& a, const ccd::Mat3& rotation, const ccd::Vec3& translation,
-                       const ConvexVertices& b, GjkSimplex& warm, const ccd::Vec3& guess, double tolerance) {
-  const ccd::Mat3 to_a = rotation.transpose();
+GjkResult gjk_distance(const ConvexVertices& a, const Mat3& rotation, const Vec3& translation,
+                       const ConvexVertices& b, GjkSimplex& warm, const Vec3& guess, double tolerance,
+                       double decided_at) {
+  const Mat3 to_a = rotation.transpose();
   auto point = [&](std::int32_t ia, std::int32_t ib) {
-    return Vec3(rotation * a.points[ia] + translation - b.points[ib]);
+    return Vec3(rotation * a.at(ia) + translation - b.at(ib));
   };
   // Hill climbing starts from the last support vertices.
   std::int32_t start_a = warm.size > 0 ? warm.a[0] : 0, start_b = warm.size > 0 ? warm.b[0] : 0;
@@ -186,7 +185,8 @@ GjkResult gjk_distance(const ConvexVertices& a, const ccd::Mat3& rotation, const
     }
     bool repeated = false;
     for (int k = 0; k + 1 < s.size; ++k) repeated |= s.a[k] == s.a[s.size - 1] && s.b[k] == s.b[s.size - 1];
-    if (repeated || vnorm - r.lower_bound <= tolerance + 1e-3 * vnorm || r.iterations >= kMaxIterations) {
+    const bool decided = decided_at >= 0.0 && (r.lower_bound > decided_at || vnorm <= decided_at);
+    if (repeated || decided || vnorm - r.lower_bound <= tolerance + 1e-3 * vnorm || r.iterations >= kMaxIterations) {
       --s.size;  // the new point adds nothing to keep
       break;
     }
@@ -199,4 +199,4 @@ GjkResult gjk_distance(const ConvexVertices& a, const ccd::Mat3& rotation, const
   return r;
 }
 
-}  // namespace fast
+}  // namespace ccd

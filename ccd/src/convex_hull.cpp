@@ -1,4 +1,4 @@
-#include "fast/convex_hull.h"
+#include "ccd/convex_hull.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -8,7 +8,7 @@ extern "C" {
 #include <libqhull_r/qhull_ra.h>
 }
 
-namespace fast {
+namespace ccd {
 namespace {
 
 // qhull reports flat input as an error; the fallback handles it, so its text is dropped.
@@ -17,11 +17,11 @@ FILE* quiet_stream() {
   return null_stream;
 }
 
-ConvexHull distinct_points(const std::vector<ccd::Vec3>& points) {
+ConvexHull distinct_points(const std::vector<Vec3>& points) {
   std::vector<std::int32_t> order(points.size());
   std::iota(order.begin(), order.end(), 0);
   auto less = [&](std::int32_t a, std::int32_t b) {
-    const ccd::Vec3 &p = points[a], &q = points[b];
+    const Vec3 &p = points[a], &q = points[b];
     return p.x() != q.x() ? p.x() < q.x() : p.y() != q.y() ? p.y() < q.y() : p.z() < q.z();
   };
   std::sort(order.begin(), order.end(), less);
@@ -33,7 +33,7 @@ ConvexHull distinct_points(const std::vector<ccd::Vec3>& points) {
 
 }  // namespace
 
-ConvexHull convex_hull(const std::vector<ccd::Vec3>& points) {
+ConvexHull convex_hull(const std::vector<Vec3>& points) {
   if (points.size() < 4) return distinct_points(points);
   std::vector<coordT> coords(3 * points.size());
   for (std::size_t i = 0; i < points.size(); ++i)
@@ -66,4 +66,4 @@ ConvexHull convex_hull(const std::vector<ccd::Vec3>& points) {
   return status == 0 ? hull : distinct_points(points);
 }
 
-}  // namespace fast
+}  // namespace ccd

@@ -7,7 +7,7 @@
 
 #include "ccd/types.h"
 
-namespace fast {
+namespace ccd {
 
 struct ConvexHull {
   std::vector<std::int32_t> vertices;                // indices into the input points
@@ -18,6 +18,6 @@ struct ConvexHull {
 // For fewer than four points, or points qhull finds flat (a planar patch, a segment), the
 // hull's vertex set is every distinct input point: GJK only needs a superset of the
 // extreme points, and keeping them all stays exact where a thickening would not.
-ConvexHull convex_hull(const std::vector<ccd::Vec3>& points);
+ConvexHull convex_hull(const std::vector<Vec3>& points);
 
-}  // namespace fast
+}  // namespace ccd
