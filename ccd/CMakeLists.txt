@@ -23,8 +23,9 @@ add_library(ccd
   src/convex_hull.cpp
   src/convex_support.cpp
   src/gjk_distance.cpp
+  src/node_hulls.cpp
 )
-find_package(Qhull REQUIRED CONFIG)  # convex hulls (convex_hull.h)
+find_package(Qhull REQUIRED CONFIG)  # convex hulls of large nodes (node_hulls.h)
 target_include_directories(ccd PUBLIC include)
 target_link_libraries(ccd PUBLIC Eigen3::Eigen PRIVATE assimp::assimp Qhull::qhull_r)
 

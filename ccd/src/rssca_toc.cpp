@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "ccd/method_settings.h"
+#include "ccd/node_hulls.h"
 #include "node_pair_bound.h"
 #include "origin_support.h"
 
@@ -24,6 +25,8 @@ RssCaTocOptions rssca_toc_options(const MethodSettings& settings) {
     else if (key == "exact_rss") o.exact_rss = setting_switch(m, key, value);
     else if (key == "plane_bound") o.plane_bound = setting_switch(m, key, value);
     else if (key == "leaf_vertices") o.leaf_vertices = setting_switch(m, key, value);
+    else if (key == "hull_bound") o.hull_bound = setting_switch(m, key, value);
+    else if (key == "hull_vertices") o.hull_vertices = static_cast<int>(setting_number(m, key, value, 4.0, 1e6));
     else if (key == "split_by_reach") o.split_by_reach = setting_switch(m, key, value);
     else if (key == "step_aging") o.step_aging = setting_switch(m, key, value);
     else if (key == "split_ratio") o.split_ratio = setting_number(m, key, value, 0.0, 1e3);
@@ -41,6 +44,10 @@ RssCaTocOptions rssca_toc_options(const MethodSettings& settings) {
 RssCaToc::RssCaToc(const Mesh& moving, const Mesh& fixed, const RssCaTocOptions& options)
     : moving_(std::make_shared<RssBvh>(moving, options.bvh)),
       fixed_(&moving == &fixed ? moving_ : std::make_shared<RssBvh>(fixed, options.bvh)),
+      moving_hulls_(options.hull_bound ? std::make_shared<NodeHulls>(*moving_, options.hull_vertices) : nullptr),
+      fixed_hulls_(!options.hull_bound ? nullptr
+                   : fixed_ == moving_ ? moving_hulls_
+                                       : std::make_shared<NodeHulls>(*fixed_, options.hull_vertices)),
       options_(options),
       supports_(2) {
   // Each waiting pair costs its heap entry and, at most, a quarter of a front entry of the
@@ -59,7 +66,7 @@ RssCaToc::RssCaToc(const Mesh& moving, const Mesh& fixed, const RssCaTocOptions&
 RssCaToc::~RssCaToc() = default;
 
 std::size_t RssCaToc::memory_bytes() const {
-  return moving_->memory_bytes() + queue_.capacity() * sizeof(TimedPair) + stack_.capacity() * sizeof(EvaluatedPair) +
+  return moving_->memory_bytes() + (moving_hulls_ ? moving_hulls_->memory_bytes() : 0) + queue_.capacity() * sizeof(TimedPair) + stack_.capacity() * sizeof(EvaluatedPair) +
          placed_.capacity() * sizeof(PlacedNode) +
          supports_[0].memory_bytes() + supports_[1].memory_bytes() +
          (start_front_.capacity() + unused_front_.capacity()) * sizeof(FrontNode);

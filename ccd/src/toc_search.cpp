@@ -6,7 +6,9 @@
 #include <stdexcept>
 
 #include "ccd/distance_query.h"
+#include "ccd/gjk_distance.h"
 #include "ccd/motion_bound.h"
+#include "ccd/node_hulls.h"
 #include "ccd/rssca_toc.h"
 #include "node_pair_bound.h"
 #include "origin_support.h"
@@ -29,8 +31,9 @@ class TocSearch {
 
   TocSearch(const RssBvh& moving, const RssBvh& fixed, const RssCaTocOptions& options, const LinearMotion& motion,
             double threshold, std::vector<TimedPair>& queue, std::size_t max_waiting, std::vector<Evaluated>& stack,
-            std::vector<PlacedNode>& placed, std::vector<OriginSupport>& supports, CcdResult& result)
-      : a_(moving), b_(fixed), options_(options), poses_(motion),
+            std::vector<PlacedNode>& placed, std::vector<OriginSupport>& supports, const NodeHulls* moving_hulls,
+            const NodeHulls* fixed_hulls, CcdResult& result)
+      : a_(moving), b_(fixed), hulls_a_(moving_hulls), hulls_b_(fixed_hulls), options_(options), poses_(motion),
         velocity_{motion.linear_velocity(), motion.angular_velocity()}, threshold_(threshold),
         clearance_(options.contact_margin * threshold), queue_(queue), max_waiting_(max_waiting), stack_(stack),
         placed_(placed), supports_(supports), result_(result) {}
@@ -54,7 +57,12 @@ class TocSearch {
       // first, the nearer child first, so a contact below is reached early.
       stack_.clear();
       placed_.clear();
+      // A pair taken again may get the hull bound; the root pair, whose nodes are the whole
+      // models, and the pairs below it at the same time never do: there the volumes split
+      // the pairs that are close, and GJK would cost more than it saves.
+      retaken_ = hulls_a_ != nullptr && !(next.a == 0 && next.b == 0);
       stack(next.a < 0 ? triangle_pair(~next.a, next.b) : node_pair(next.a, place_a(next.a), next.b, place_b(next.b)));
+      retaken_ = false;
       while (!stack_.empty()) {
         if (stats.bv_tests + stats.tri_tests >= options_.max_evaluations) {
           result_.status = QueryStatus::iteration_limit;
@@ -248,12 +256,30 @@ class TocSearch {
     e.radius = na.sphere_radius();
     e.radius_bound = na.node().radius_bound;
     e.split_distance = split_distance;
+    if (retaken_ && !(e.bound.distance > split_distance)) keep_wider(hull_bound(ia, na, ib, nb, e.bound, split_distance), &e.bound);
     if (options_.leaf_vertices && !(e.bound.distance > split_distance)) {
       if (na.node().is_leaf()) keep_wider(leaf_vertex_bound(a_, na.node(), &pose_, nb), &e.bound);
       if (nb.node().is_leaf()) keep_wider(leaf_vertex_bound(b_, nb.node(), nullptr, na), &e.bound);
     }
     return e;
   }
+
+  // GJK on the two nodes' hulls (node_hulls.h), from the cheap slab's normal, only until it
+  // decides on which side of the split distance the pair lies. Its lower bound and normal
+  // are a slab between the two hulls, which hold the nodes' triangles.
+  SlabBound hull_bound(std::int32_t ia, const PlacedNode& na, std::int32_t ib, const PlacedNode& nb,
+                       const SlabBound& cheap, double split_distance) {
+    const SlabBound none{-kNever, Vec3::Zero()};
+    if (!hulls_a_->has_hull(ia) || !hulls_b_->has_hull(ib)) return none;
+    ++result_.stats.bv_tests;
+    GjkSimplex cold;
+    const Vec3 guess = cheap.distance > 0.0 ? cheap.normal : Vec3(nb.center() - na.center());
+    const GjkResult g = gjk_distance(hulls_a_->hull(ia), pose_.rotation, pose_.translation, hulls_b_->hull(ib), cold,
+                                     guess, kHullTolerance * split_distance, split_distance);
+    return g.lower_bound > 0.0 ? SlabBound{g.lower_bound, g.normal} : none;
+  }
+  // GJK's own stopping gap, a fraction of the split distance: the decision usually comes first.
+  static constexpr double kHullTolerance = 0.25;
 
   static void keep_wider(const SlabBound& candidate, SlabBound* bound) {
     if (candidate.distance > bound->distance) *bound = candidate;
@@ -334,6 +360,8 @@ class TocSearch {
 
   const RssBvh& a_;
   const RssBvh& b_;
+  const NodeHulls* const hulls_a_;  // null: no hull bound
+  const NodeHulls* const hulls_b_;
   const RssCaTocOptions& options_;
   const MotionSampler poses_;
   const RelativeVelocity velocity_;
@@ -347,6 +375,7 @@ class TocSearch {
   CcdResult& result_;
   double now_ = 0.0;
   double restarted_at_ = -1.0;
+  bool retaken_ = false;  // the pair being evaluated was taken from the heap, not the root pair
   Pose pose_;
   OriginLine origin_line_{Vec3::Zero(), 0.0};  // at pose_
 };
@@ -366,7 +395,7 @@ CcdResult RssCaToc::query(const CcdQuery& query) {
     if (start > 1.0) return result;
   }
   TocSearch search(*moving_, *fixed_, options_, motion, query.threshold, queue_, max_waiting_, stack_, placed_, supports_,
-                   result);
+                   moving_hulls_.get(), fixed_hulls_.get(), result);
   double toc = 1.0;
   TocSearch::Contact contact;
   if (!search.run(start, &toc, &contact)) return result;

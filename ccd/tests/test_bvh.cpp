@@ -12,6 +12,7 @@
 
 #include "ccd/bvh.h"
 #include "ccd/distance_query.h"
+#include "ccd/node_hulls.h"
 #include "ccd/triangle_distance.h"
 #include "test_support.h"
 #include "../src/node_pair_bound.h"  // internal: the slab bounds of the searches
@@ -728,6 +729,37 @@ TEST(OriginSupport, IsTheGreatestReachOfANodesVertices) {
       }
     }
   }
+}
+
+TEST(NodeHulls, EveryHullKeptReachesAsFarAsItsNodesVertices) {
+  // In every direction a kept hull reaches exactly as far as the vertices below its node (its
+  // vertices are some of theirs, qhull's extreme points among them), so it holds the node's
+  // triangles; nodes of at most max_vertices / 2 triangles, and hulls of more than
+  // max_vertices vertices, are not kept. On a bumpy sphere, a soup, and a box whose flat
+  // faces give few-vertex hulls to large nodes.
+  for (const Mesh& m : {sphere_mesh(10.0, 24, 32, 0.05), random_triangle_soup(400, 5.0, 1.0, 11),
+                        box_mesh(Vec3(3.0, 2.0, 1.0), 12)}) {
+    const RssBvh bvh(m);
+    const TreeWalk w = walk(bvh);
+    int kept = 0;
+    for (int max_vertices : {8, 128}) {
+      const ccd::NodeHulls hulls(bvh, max_vertices);
+      std::mt19937 rng(808);
+      for (std::int32_t i = 0; i < static_cast<std::int32_t>(bvh.nodes().size()); ++i) {
+        if (!hulls.has_hull(i)) continue;
+        ++kept;
+        const ccd::ConvexVertices h = hulls.hull(i);
+        ASSERT_GT(static_cast<int>(w.slots[i].size()), max_vertices / 2);
+        ASSERT_LE(h.count, max_vertices);
+        for (int d = 0; d < 50; ++d) {
+          const Vec3 u = random_unit_vector(rng);
+          ASSERT_EQ(u.dot(h.at(ccd::support(h, u))), brute_support(bvh, w, i, u)) << "node " << i << ", direction " << d;
+        }
+      }
+    }
+    EXPECT_GT(kept, 0) << "no hull kept on a mesh of " << m.triangle_count() << " triangles";
+  }
+  EXPECT_THROW(ccd::NodeHulls(RssBvh(box_mesh(Vec3(1.0, 1.0, 1.0), 1)), 3), std::invalid_argument);
 }
 
 // Two bumpy spheres (nodes that hug their origin balls: the origin line's case) and their

@@ -457,6 +457,12 @@ std::vector<MethodUnderTest> technique_variants() {
   t.leaf_vertices = false;
   v.push_back(rssca_toc_with("toc_no_leaf_vertices", t));
   t = {};
+  t.hull_bound = false;
+  v.push_back(rssca_toc_with("toc_no_hull_bound", t));
+  t = {};
+  t.hull_vertices = 8;  // hulls on nodes of 5 triangles and more: the bound tried all over the small meshes
+  v.push_back(rssca_toc_with("toc_hull_vertices_8", t));
+  t = {};
   t.long_axes = false;
   v.push_back(rssca_toc_with("toc_no_long_axes", t));
   t = {};
@@ -498,7 +504,7 @@ std::vector<MethodUnderTest> technique_variants() {
   v.push_back(rssca_toc_with("toc_longest_axis_hierarchy", t));
   t = {};
   t.sphere_stage = t.directional = t.center_bound = t.exact_rss = t.plane_bound = t.step_aging = false;
-  t.leaf_vertices = t.split_by_reach = t.long_axes = t.origin_line = t.origin_support = false;
+  t.leaf_vertices = t.split_by_reach = t.long_axes = t.origin_line = t.origin_support = t.hull_bound = false;
   t.bvh.split = ccd::BvhOptions::Split::longest_axis;
   v.push_back(rssca_toc_with("toc_everything_off", t));
   return v;
@@ -844,6 +850,8 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
                                                     {"exact_rss", "on"},
                                                     {"plane_bound", "off"},
                                                     {"leaf_vertices", "off"},
+                                                    {"hull_bound", "off"},
+                                                    {"hull_vertices", "64"},
                                                     {"split_by_reach", "off"},
                                                     {"step_aging", "off"},
                                                     {"memory_budget", "80"},
@@ -862,6 +870,8 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
   EXPECT_TRUE(o.exact_rss);
   EXPECT_FALSE(o.plane_bound);
   EXPECT_FALSE(o.leaf_vertices);
+  EXPECT_FALSE(o.hull_bound);
+  EXPECT_EQ(o.hull_vertices, 64);
   EXPECT_FALSE(o.split_by_reach);
   EXPECT_FALSE(o.step_aging);
   EXPECT_EQ(o.memory_budget, 80.0);
@@ -876,6 +886,25 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
   EXPECT_THROW(ccd::rssca_toc_options({{"no_such_key", "1"}}), std::invalid_argument);
   EXPECT_THROW(ccd::rssca_toc_options({{"split_ratio", "-1"}}), std::invalid_argument);
   EXPECT_THROW(ccd::rssca_toc_options({{"contact_margin", "1"}}), std::invalid_argument);
+  EXPECT_THROW(ccd::rssca_toc_options({{"hull_vertices", "3"}}), std::invalid_argument);
+}
+
+TEST(RssCaTocInterface, HullBoundIsCorrectAndUsed) {
+  // With hulls on nodes of 5 triangles and more, on two smooth meshes whose small nodes have
+  // few vertices: every answer correct against the reference, and GJK decides some of the
+  // pairs the volumes would split, so the pair evaluations differ from the bound's off.
+  const Mesh moving = small_torus(), fixed = small_sphere();
+  RssCaTocOptions with_hulls, without;
+  with_hulls.hull_vertices = 8;
+  without.hull_bound = false;
+  const std::vector<CcdQuery> queries = shoot_queries(21, 60);
+  const Tally t = run_and_check(rssca_toc_with("toc_hull_vertices_8", with_hulls), moving, fixed, queries);
+  log_tally("torus against sphere, hull_vertices 8", t);
+  EXPECT_GT(t.contacts, 5);
+  ccd::RssCaToc a(moving, fixed, with_hulls), b(moving, fixed, without);
+  int differ = 0;
+  for (const CcdQuery& q : queries) differ += a.query(q).stats.bv_tests != b.query(q).stats.bv_tests;
+  EXPECT_GT(differ, 0) << "the hull bound never changed a query's work";
 }
 
 TEST(RssCaTocInterface, MemoryBudgetRestartsTheSearch) {

@@ -99,6 +99,7 @@ class RssBvh {
   // Triangle slot -> index in the mesh's triangle list.
   std::int32_t slot_triangle_id(std::int32_t slot) const { return slot_ids_[slot]; }
   const Vec3& vertex(std::int32_t i) const { return vertices_[static_cast<std::size_t>(i)]; }
+  const Vec3* vertex_data() const { return vertices_.data(); }
 
   // Depth h of the tree (the root is at depth 0).
   int depth() const { return depth_; }

@@ -21,6 +21,7 @@
 
 namespace ccd {
 
+class NodeHulls;      // node_hulls.h
 class PlacedNode;     // node_pair_bound.h
 class OriginSupport;  // origin_support.h
 
@@ -42,6 +43,11 @@ struct RssCaTocOptions {
   bool exact_rss = false;      // the exact RSS distance where the cheap bounds would split a pair
   bool plane_bound = true;     // a close triangle pair's planes as separating axes before its exact distance
   bool leaf_vertices = true;   // a close pair with a leaf: the leaf's vertices along the other node's normal
+  // A node pair taken again from the heap that its volumes would split: GJK on the two
+  // nodes' convex vertex sets, one of them a hull kept with the hierarchy (node_hulls.h),
+  // until it decides the split (ccd/README.md, "The hull bound").
+  bool hull_bound = true;
+  int hull_vertices = 128;  // the most vertices of a set GJK scans (NodeHulls)
   bool split_by_reach = true;  // split the node reaching farther along the bound's axis; off: the larger (PQP)
   // The features query starts from the waiting pairs that may be closer than the contact,
   // each judged by its own step's certificate; off: by eq. 3.5 over its whole wait.
@@ -73,7 +79,7 @@ struct RssCaTocOptions {
 };
 
 // Reads "key=value" settings (stage1, directional, center_bound, long_axes, origin_line,
-// origin_support, exact_rss, plane_bound, leaf_vertices, split_by_reach, step_aging,
+// origin_support, exact_rss, plane_bound, leaf_vertices, hull_bound, hull_vertices, split_by_reach, step_aging,
 // split_ratio, contact_margin, max_evaluations, memory_budget, memory_floor, leaf_size,
 // hierarchy_split);
 // throws std::invalid_argument naming an unknown key or a bad value.
@@ -122,6 +128,9 @@ class RssCaToc final : public CcdMethod {
  private:
   std::shared_ptr<const RssBvh> moving_;
   std::shared_ptr<const RssBvh> fixed_;
+  // The nodes' convex sets for the hull bound (null when it is off), shared as the hierarchies are.
+  std::shared_ptr<const NodeHulls> moving_hulls_;
+  std::shared_ptr<const NodeHulls> fixed_hulls_;
   RssCaTocOptions options_;
   // Kept between queries so a warm query allocates nothing.
   std::vector<TimedPair> queue_;  // a heap of four children a slot, earliest time on top
