@@ -57,12 +57,7 @@ class TocSearch {
       // first, the nearer child first, so a contact below is reached early.
       stack_.clear();
       placed_.clear();
-      // A pair taken again may get the hull bound; the root pair, whose nodes are the whole
-      // models, and the pairs below it at the same time never do: there the volumes split
-      // the pairs that are close, and GJK would cost more than it saves.
-      retaken_ = hulls_a_ != nullptr && !(next.a == 0 && next.b == 0);
-      stack(next.a < 0 ? triangle_pair(~next.a, next.b) : node_pair(next.a, place_a(next.a), next.b, place_b(next.b)));
-      retaken_ = false;
+      stack(next.a < 0 ? triangle_pair(~next.a, next.b) : taken_pair(next.a, next.b));
       while (!stack_.empty()) {
         if (stats.bv_tests + stats.tri_tests >= options_.max_evaluations) {
           result_.status = QueryStatus::iteration_limit;
@@ -256,11 +251,25 @@ class TocSearch {
     e.radius = na.sphere_radius();
     e.radius_bound = na.node().radius_bound;
     e.split_distance = split_distance;
-    if (retaken_ && !(e.bound.distance > split_distance)) keep_wider(hull_bound(ia, na, ib, nb, e.bound, split_distance), &e.bound);
     if (options_.leaf_vertices && !(e.bound.distance > split_distance)) {
       if (na.node().is_leaf()) keep_wider(leaf_vertex_bound(a_, na.node(), &pose_, nb), &e.bound);
       if (nb.node().is_leaf()) keep_wider(leaf_vertex_bound(b_, nb.node(), nullptr, na), &e.bound);
     }
+    return e;
+  }
+
+  // A node pair taken from the heap. If the volumes would split it, the hull bound may
+  // still keep it apart; the root pair, whose nodes are the whole models, and the pairs
+  // below it at the same time never get it: there the volumes split the pairs that are
+  // close, and GJK would cost more than it saves. Its nodes are internal (hulls are kept for
+  // nodes of more triangles than a leaf holds), so the leaf bounds have nothing to add.
+  Evaluated taken_pair(std::int32_t ia, std::int32_t ib) {
+    const std::int32_t pa = place_a(ia), pb = place_b(ib);
+    Evaluated e = node_pair(ia, pa, ib, pb);
+    if (hulls_a_ != nullptr && !(ia == 0 && ib == 0) && !(e.bound.distance > e.split_distance))
+      keep_wider(hull_bound(ia, placed_[static_cast<std::size_t>(pa)], ib, placed_[static_cast<std::size_t>(pb)], e.bound,
+                            e.split_distance),
+                 &e.bound);
     return e;
   }
 
@@ -375,7 +384,6 @@ class TocSearch {
   CcdResult& result_;
   double now_ = 0.0;
   double restarted_at_ = -1.0;
-  bool retaken_ = false;  // the pair being evaluated was taken from the heap, not the root pair
   Pose pose_;
   OriginLine origin_line_{Vec3::Zero(), 0.0};  // at pose_
 };
