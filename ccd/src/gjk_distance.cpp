@@ -27,6 +27,20 @@ struct Simplex {
   }
 };
 
+// The closest to the origin of the points offered, with the sub-simplex each came from.
+struct ClosestOf {
+  Vec3 point = Vec3::Zero();
+  Simplex simplex;
+  double squared_distance = INFINITY;
+
+  void offer(const Simplex& from, const Vec3& v) {
+    if (!(v.squaredNorm() < squared_distance)) return;
+    squared_distance = v.squaredNorm();
+    point = v;
+    simplex = from;
+  }
+};
+
 // Closest point to the origin of segment (w0, w1); reduces the simplex to the feature.
 Vec3 closest_segment(Simplex& s) {
   const Vec3 ab = s.w[1] - s.w[0];
@@ -85,21 +99,14 @@ Vec3 closest_triangle(Simplex& s) {
   if (denom > 1e-12 * ab.cross(ac).norm() * (ab.norm() + ac.norm()) && denom > 0.0)
     return a + (vb / denom) * ab + (vc / denom) * ac;
   // Collinear points: the closest of the three edges.
-  Vec3 best = Vec3::Zero();
-  Simplex best_s;
-  double best_d = INFINITY;
+  ClosestOf best;
   for (const auto& [i, j] : {std::pair{0, 1}, std::pair{0, 2}, std::pair{1, 2}}) {
     Simplex e = s;
     e.keep({i, j});
-    const Vec3 v = closest_segment(e);
-    if (v.squaredNorm() < best_d) {
-      best_d = v.squaredNorm();
-      best = v;
-      best_s = e;
-    }
+    best.offer(e, closest_segment(e));
   }
-  s = best_s;
-  return best;
+  s = best.simplex;
+  return best.point;
 }
 
 // Closest point to the origin of the tetrahedron: zero when it holds the origin, else the
@@ -109,9 +116,8 @@ Vec3 closest_tetrahedron(Simplex& s) {
   const double volume = (s.w[1] - s.w[0]).cross(s.w[2] - s.w[0]).dot(s.w[3] - s.w[0]);
   const double scale = (s.w[1] - s.w[0]).norm() + (s.w[2] - s.w[0]).norm() + (s.w[3] - s.w[0]).norm();
   const bool flat = std::abs(volume) <= 1e-12 * scale * scale * scale;
-  Vec3 best = Vec3::Zero();
-  Simplex best_s = s;
-  double best_d = INFINITY;
+  ClosestOf best;
+  best.simplex = s;
   for (const auto& f : kFaces) {
     const Vec3 n = (s.w[f[1]] - s.w[f[0]]).cross(s.w[f[2]] - s.w[f[0]]);
     const double origin_side = -n.dot(s.w[f[0]]);
@@ -119,15 +125,10 @@ Vec3 closest_tetrahedron(Simplex& s) {
     if (!flat && origin_side * opposite_side >= 0.0) continue;  // origin on the inner side
     Simplex t = s;
     t.keep({f[0], f[1], f[2]});
-    const Vec3 v = closest_triangle(t);
-    if (v.squaredNorm() < best_d) {
-      best_d = v.squaredNorm();
-      best = v;
-      best_s = t;
-    }
+    best.offer(t, closest_triangle(t));
   }
-  s = best_s;
-  return best;  // zero with the full tetrahedron kept when no face faces the origin
+  s = best.simplex;
+  return best.point;  // zero with the full tetrahedron kept when no face faces the origin
 }
 
 Vec3 closest_to_origin(Simplex& s) {
