@@ -25,7 +25,7 @@ add_library(ccd
   src/gjk_distance.cpp
   src/node_hulls.cpp
 )
-find_package(Qhull REQUIRED CONFIG)  # convex hulls of large nodes (node_hulls.h)
+find_package(Qhull REQUIRED CONFIG)  # convex hulls (convex_hull.h): node_hulls.h's and the FAST-like's
 target_include_directories(ccd PUBLIC include)
 target_link_libraries(ccd PUBLIC Eigen3::Eigen PRIVATE assimp::assimp Qhull::qhull_r)
 

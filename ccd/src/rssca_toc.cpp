@@ -66,7 +66,8 @@ RssCaToc::RssCaToc(const Mesh& moving, const Mesh& fixed, const RssCaTocOptions&
 RssCaToc::~RssCaToc() = default;
 
 std::size_t RssCaToc::memory_bytes() const {
-  return moving_->memory_bytes() + (moving_hulls_ ? moving_hulls_->memory_bytes() : 0) + queue_.capacity() * sizeof(TimedPair) + stack_.capacity() * sizeof(EvaluatedPair) +
+  return moving_->memory_bytes() + (moving_hulls_ ? moving_hulls_->memory_bytes() : 0) +
+         queue_.capacity() * sizeof(TimedPair) + stack_.capacity() * sizeof(EvaluatedPair) +
          placed_.capacity() * sizeof(PlacedNode) +
          supports_[0].memory_bytes() + supports_[1].memory_bytes() +
          (start_front_.capacity() + unused_front_.capacity()) * sizeof(FrontNode);

@@ -261,8 +261,8 @@ class TocSearch {
   // A node pair taken from the heap. If the volumes would split it, the hull bound may
   // still keep it apart; the root pair, whose nodes are the whole models, and the pairs
   // below it at the same time never get it: there the volumes split the pairs that are
-  // close, and GJK would cost more than it saves. Its nodes are internal (hulls are kept for
-  // nodes of more triangles than a leaf holds), so the leaf bounds have nothing to add.
+  // close, and GJK would cost more than it saves. node_pair's own bounds, a leaf's vertices
+  // among them, come first: they are cheaper.
   Evaluated taken_pair(std::int32_t ia, std::int32_t ib) {
     const std::int32_t pa = place_a(ia), pb = place_b(ib);
     Evaluated e = node_pair(ia, pa, ib, pb);

@@ -43,11 +43,11 @@ struct RssCaTocOptions {
   bool exact_rss = false;      // the exact RSS distance where the cheap bounds would split a pair
   bool plane_bound = true;     // a close triangle pair's planes as separating axes before its exact distance
   bool leaf_vertices = true;   // a close pair with a leaf: the leaf's vertices along the other node's normal
-  // A node pair taken again from the heap that its volumes would split: GJK on the two
-  // nodes' convex vertex sets, one of them a hull kept with the hierarchy (node_hulls.h),
-  // until it decides the split (ccd/README.md, "The hull bound").
+  // A node pair taken again from the heap that its volumes would split, both of whose nodes
+  // have a hull kept with the hierarchy (node_hulls.h): GJK on the two hulls, until it
+  // decides the split (ccd/README.md, "The hull bound").
   bool hull_bound = true;
-  int hull_vertices = 128;  // the most vertices of a set GJK scans (NodeHulls)
+  int hull_vertices = 128;  // the most vertices of a hull kept for GJK's scans (NodeHulls)
   bool split_by_reach = true;  // split the node reaching farther along the bound's axis; off: the larger (PQP)
   // The features query starts from the waiting pairs that may be closer than the contact,
   // each judged by its own step's certificate; off: by eq. 3.5 over its whole wait.
