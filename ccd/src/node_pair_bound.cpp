@@ -44,7 +44,7 @@ double PlacedNode::origin_reach(const Vec3& origin, const Vec3& u, OriginSupport
   return origin_reach_ = reach;
 }
 
-double origin_ball_reach(const RssNode& n, const Mat3& e, const Vec3& from_origin, const Vec3& u) {
+double origin_ball_reach(const RssNode& n, const Mat3& e, const Vec3& from_origin, const Vec3& u, double enough) {
   // Along u the ball reaches rho; where its farthest point lies beyond a face's plane
   // m.(x - origin) = delta, the ball cut by that face reaches only as far as the disk the
   // plane cuts from it (centre origin + delta m, radius sqrt(rho^2 - delta^2)): delta m.u +
@@ -58,6 +58,7 @@ double origin_ball_reach(const RssNode& n, const Mat3& e, const Vec3& from_origi
   double reach = std::min(rho, u.dot(from_origin) + half_length[0] * std::abs(along[0]) +
                                    half_length[1] * std::abs(along[1]) + r);
   for (int i = 0; i < 3; ++i) {
+    if (reach <= enough) return reach;
     const double offset = e.col(i).dot(from_origin);
     for (const double side : {1.0, -1.0}) {  // the faces m = e_i and m = -e_i
       const double m_u = side * along[i], delta = side * offset + half_box[i];

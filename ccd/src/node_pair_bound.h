@@ -73,8 +73,11 @@ struct OriginLine {
 // radius_bound about that origin (which holds its vertices, so its triangles) cut by its
 // volume's box: |e_i.(x - c)| <= h_i + r along its rectangle's axes, |normal.(x - c)| <= r
 // (ccd/README.md, "The origin line"). `axes` (columns e0, e1, normal) and `from_origin`
-// (its centre minus the origin) in one frame with u.
-double origin_ball_reach(const RssNode& n, const Mat3& axes, const Vec3& from_origin, const Vec3& u);
+// (its centre minus the origin) in one frame with u. For a caller that asks only whether
+// the node reaches farther than `enough`: the cuts stop once one brings the reach there,
+// the value returned still an upper bound (each cut is one) but maybe not the least.
+double origin_ball_reach(const RssNode& n, const Mat3& axes, const Vec3& from_origin, const Vec3& u,
+                         double enough = -INFINITY);
 
 // PQP's measure of which of a pair's two volumes to split, the larger: its rectangle's
 // length and width plus its diameter (in single precision, as stored). RSS-CA's distance

@@ -44,7 +44,7 @@ double OriginSupport::search(std::int32_t node) {
   const RssNode& other = *child[second];
   if (other.is_leaf()) return std::max(support, key[second]);
   if (std::min<double>(other.radius_bound, key[second] + other.sphere_radius()) <= support) return support;
-  if (origin_ball_reach(other, other.axes(), other.center_point(), u_) <= support) return support;
+  if (origin_ball_reach(other, other.axes(), other.center_point(), u_, support) <= support) return support;
   return std::max(support, of(c + second));
 }
 

@@ -118,7 +118,11 @@ class TocSearch {
       if (!(d > cutoff && now_ > p.evaluated)) {  // else p.time >= now_ > p.evaluated
         add(p.a, p.b, d);
       } else if (options_.step_aging) {
-        add(p.a, p.b, d - (d - clearance_) * (now_ - p.evaluated) / (p.time - p.evaluated));
+        // Above the cutoff by more than half of d - cutoff wherever (d - cutoff) (T - e) >
+        // 2 (d - c) (now - e): left out without the division, as add() would leave it.
+        const double wait = p.time - p.evaluated, waited = now_ - p.evaluated;
+        if ((d - cutoff) * wait > 2.0 * (d - clearance_) * waited) continue;
+        add(p.a, p.b, d - (d - clearance_) * waited / wait);
       } else {  // eq. 3.5 over the wait (FrontAging's argument)
         const float radius_a = p.a < 0 ? round_up(slot_radius_bound(a_, ~p.a)) : a_.node(p.a).radius_bound;
         add(p.a, p.b, d - motion_bound_undirected(velocity_, radius_a) * (now_ - p.evaluated));

@@ -731,6 +731,33 @@ TEST(OriginSupport, IsTheGreatestReachOfANodesVertices) {
   }
 }
 
+TEST(OriginBallReach, StopsEarlyOnlyAtOrBelowEnough) {
+  // The support search asks only whether a node's cut ball reaches past the support found
+  // (`enough`): the reach may then stop at the first cut that brings it there, still above
+  // the node's vertices, and is the whole cut ball's wherever that lies beyond `enough`.
+  const Mesh m = sphere_mesh(10.0, 24, 32, 0.05);
+  const RssBvh bvh(m);
+  const TreeWalk w = walk(bvh);
+  std::mt19937 rng(708);
+  std::uniform_int_distribution<std::int32_t> any(0, static_cast<std::int32_t>(bvh.nodes().size()) - 1);
+  int stopped = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const ccd::RssNode& n = bvh.node(any(rng));
+    const Vec3 u = random_unit_vector(rng);
+    const double whole = ccd::origin_ball_reach(n, n.axes(), n.center_point(), u);
+    const double vertices = brute_support(bvh, w, static_cast<std::int32_t>(&n - bvh.nodes().data()), u);
+    ASSERT_GE(whole, vertices);
+    for (const double enough : {whole - 0.5, whole, whole + 0.5, vertices, 0.5 * (whole + vertices)}) {
+      const double reach = ccd::origin_ball_reach(n, n.axes(), n.center_point(), u, enough);
+      ASSERT_GE(reach, whole) << "a part of the cuts reaches no less than all of them";
+      if (whole > enough) ASSERT_EQ(reach, whole);
+      else ASSERT_LE(reach, enough);
+      stopped += reach > whole;
+    }
+  }
+  EXPECT_GT(stopped, 0) << "no reach stopped before its last cut";
+}
+
 TEST(NodeHulls, EveryHullKeptReachesAsFarAsItsNodesVertices) {
   // In every direction a kept hull reaches exactly as far as the vertices below its node (its
   // vertices are some of theirs, qhull's extreme points among them), so it holds the node's
