@@ -111,6 +111,18 @@ def ratio_macros(M, prefix, ratios, models, methods):
             M[f"{prefix}{name}{cs(me)}Max"] = num(v.max() if len(v) else np.nan)
 
 
+def over_fast_macros(M, summary, models, methods):
+    """Each method's average time over the FAST-like's, per model, on one frame set:
+    METHODOverFastMODEL (RSS-CA-ToC's target is at most 0.5 on every closed model); n/a where
+    either did not run."""
+    for me in methods:
+        if me == thesis.FAST_METHOD:
+            continue
+        for mo in models:
+            t = tables.ratio(tables.get(summary, mo, me, "avg_ms"), tables.get(summary, mo, thesis.FAST_METHOD, "avg_ms"))
+            M[f"{cs(me)}OverFast{cs(mo)}"] = num(t)
+
+
 def frame_set_macros(M, sets_table, sets, methods):
     """What each shoot frame set does to each method, over the models (tables.table_frame_sets):
     SET{METHOD}{Models,Frames,NotCorrect,AvgMs,WorstMs,SlowdownMax,SlowdownModel}."""
@@ -259,6 +271,7 @@ def compute(res, results_dir_tex):
     thesis_macros(M)
     claims_macros(M, tables.table_claims(tables.of_set(res.shoot, ts), tables.memory_of_set(res.models, ts), res.drop))
     total_macros(M, "", summaries[ts], methods)
+    over_fast_macros(M, summaries[ts], all_models, methods)
     total_macros(M, "Drop", drop, methods)
     stage_macros(M, "Shoot", tables.of_set(res.shoot, ts))
     stage_macros(M, "Drop", res.drop)

@@ -136,7 +136,9 @@ def test_numbers(res, tmp_path):
             "ShootThreeRsscaSlowdownModel": "golf", "ShootThreeFastNotCorrect": "1", "ShootThreeFclFrames": "1",
             "ShootOneRsscaFrames": "5", "ShootFourRsscaAvgMs": "n/a", "NShootThreeFrames": "2", "ShootSets": "shoot-1, shoot-3",
             # a registered method without rows gets the same macros, n/a
-            "TotalRsscaTocFrames": "n/a", "SpeedupRsscaTocMin": "n/a", "ShootThreeRsscaTocAvgMs": "n/a"}
+            "TotalRsscaTocFrames": "n/a", "SpeedupRsscaTocMin": "n/a", "ShootThreeRsscaTocAvgMs": "n/a",
+            # a method's time over the FAST-like's (RSS-CA-ToC's target), n/a where either is missing
+            "RsscaOverFastGolf": "2.00", "RsscaTocOverFastGolf": "n/a", "RsscaOverFastTeapot": "n/a"}
     for k, v in want.items():
         assert f"\\newcommand{{\\{k}}}{{{v}}}" in tex, k
     assert "\\havepiecestrue" in tex and "\\havesweepfalse" in tex
