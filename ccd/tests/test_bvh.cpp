@@ -742,10 +742,11 @@ TEST(OriginBallReach, StopsEarlyOnlyAtOrBelowEnough) {
   std::uniform_int_distribution<std::int32_t> any(0, static_cast<std::int32_t>(bvh.nodes().size()) - 1);
   int stopped = 0;
   for (int k = 0; k < 2000; ++k) {
-    const ccd::RssNode& n = bvh.node(any(rng));
+    const std::int32_t i = any(rng);
+    const ccd::RssNode& n = bvh.node(i);
     const Vec3 u = random_unit_vector(rng);
     const double whole = ccd::origin_ball_reach(n, n.axes(), n.center_point(), u);
-    const double vertices = brute_support(bvh, w, static_cast<std::int32_t>(&n - bvh.nodes().data()), u);
+    const double vertices = brute_support(bvh, w, i, u);
     ASSERT_GE(whole, vertices);
     for (const double enough : {whole - 0.5, whole, whole + 0.5, vertices, 0.5 * (whole + vertices)}) {
       const double reach = ccd::origin_ball_reach(n, n.axes(), n.center_point(), u, enough);
