@@ -2,10 +2,13 @@
 // axis at the mean of its triangles' centroids (as PQP), or by the area heuristic
 // (BvhOptions), children stored side by side.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 #include "ccd/bvh.h"
 #include "round_up.h"
@@ -176,6 +179,38 @@ class Builder {
   std::vector<Vec3> fit_scratch_;  // rss_fit's
 };
 
+// The vertices the triangles use, each distinct position once, in the mesh's order, into
+// `distinct`; returns each mesh vertex's index among them (-1: unused). Positions are compared
+// bit for bit, so the geometry is the mesh's exactly. A soup written with every triangle's
+// own three corners (as STL and some OBJ and PLY exporters write it) would otherwise hold
+// three vertices a triangle, 72 bytes in double precision, where a shared mesh holds one
+// vertex for about two triangles.
+std::vector<std::int32_t> distinct_used_vertices(const Mesh& mesh, std::vector<Vec3>* distinct) {
+  std::vector<bool> used(mesh.vertices.size(), false);
+  for (const auto& t : mesh.triangles)
+    for (std::int32_t v : t) used[static_cast<std::size_t>(v)] = true;
+  using Bits = std::array<std::uint64_t, 3>;
+  struct Hash {
+    std::size_t operator()(const Bits& b) const {
+      return static_cast<std::size_t>((b[0] * 0x9E3779B97F4A7C15u) ^ (b[1] * 0xC2B2AE3D27D4EB4Fu) ^ (b[2] * 0x165667B19E3779F9u));
+    }
+  };
+  std::unordered_map<Bits, std::int32_t, Hash> first;
+  first.reserve(mesh.vertices.size());
+  std::vector<std::int32_t> index(mesh.vertices.size(), -1);
+  distinct->clear();
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    if (!used[i]) continue;
+    Bits bits;
+    std::memcpy(bits.data(), mesh.vertices[i].data(), sizeof bits);
+    const auto [it, added] = first.try_emplace(bits, static_cast<std::int32_t>(distinct->size()));
+    if (added) distinct->push_back(mesh.vertices[i]);
+    index[i] = it->second;
+  }
+  distinct->shrink_to_fit();
+  return index;
+}
+
 }  // namespace
 
 void RssNode::set_children(std::int32_t first, std::int32_t count) {
@@ -209,10 +244,17 @@ RssBvh::RssBvh(const Mesh& mesh, const BvhOptions& options) {
   depth_ = builder.build(0, 0, static_cast<std::int32_t>(order.size()));
   nodes_.shrink_to_fit();
 
-  vertices_ = mesh.vertices;
+  const std::vector<std::int32_t> distinct_index = distinct_used_vertices(mesh, &vertices_);
   slot_ids_ = order;
-  slot_triangles_.reserve(order.size());
-  for (std::int32_t id : order) slot_triangles_.push_back(mesh.triangles[id]);
+  narrow_ = vertices_.size() <= kNarrowVertices;
+  if (narrow_) narrow_slots_.reserve(3 * order.size());
+  else wide_slots_.reserve(3 * order.size());
+  for (std::int32_t id : order)
+    for (std::int32_t v : mesh.triangles[static_cast<std::size_t>(id)]) {
+      const std::int32_t k = distinct_index[static_cast<std::size_t>(v)];
+      if (narrow_) narrow_slots_.push_back(static_cast<std::uint16_t>(k));
+      else wide_slots_.push_back(k);
+    }
 
   std::vector<Vec3> used;
   used.reserve(3 * mesh.triangles.size());
@@ -223,7 +265,8 @@ RssBvh::RssBvh(const Mesh& mesh, const BvhOptions& options) {
 
 std::size_t RssBvh::memory_bytes() const {
   return nodes_.size() * sizeof(RssNode) + vertices_.size() * sizeof(Vec3) +
-         slot_triangles_.size() * sizeof(slot_triangles_[0]) + slot_ids_.size() * sizeof(std::int32_t);
+         narrow_slots_.size() * sizeof(std::uint16_t) + wide_slots_.size() * sizeof(std::int32_t) +
+         slot_ids_.size() * sizeof(std::int32_t);
 }
 
 }  // namespace ccd

@@ -15,10 +15,10 @@ void OriginSupport::reset(const RssBvh& bvh, const Vec3& u) {
     for (Entry& e : table_) e.direction = 0;
     direction_ = 1;
   }
-  if (table_.empty()) grow();  // the first direction: of() then always finds a slot
 }
 
 double OriginSupport::of(std::int32_t node) {
+  if (table_.empty()) grow();  // the first support a model asks for: most never do, and hold no table
   if (const Entry* e = find(node); e->direction == direction_) return e->support;
   const double support = search(node);  // may grow the table: find the slot after
   if (2 * (used_ + 1) > table_.size()) grow();

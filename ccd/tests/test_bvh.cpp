@@ -3,6 +3,7 @@
 // cover every pair once and can be restarted from without losing exactness).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <functional>
@@ -352,6 +353,44 @@ TEST(Rounding, ToTheNearestFloatOnTheSafeSide) {
       EXPECT_GT(double(std::nextafter(down, INFINITY)), x) << x;
     }
   }
+}
+
+// Every slot's three vertices are its mesh triangle's positions, as the mesh gives them.
+static void expect_slots_are_the_mesh_triangles(const RssBvh& bvh, const Mesh& mesh) {
+  for (std::int32_t s = 0; s < static_cast<std::int32_t>(mesh.triangles.size()); ++s) {
+    const auto& t = mesh.triangles[static_cast<std::size_t>(bvh.slot_triangle_id(s))];
+    const auto slot = bvh.slot_triangle(s);
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(bvh.vertex(slot[k]), mesh.vertices[t[k]]) << "slot " << s;
+  }
+}
+
+TEST(RssBvh, HoldsEachDistinctVertexOnce) {
+  // The same triangles written with each triangle's own three corners (as STL and some OBJ
+  // and PLY exporters write them) give the same hierarchy, holding the same vertices and
+  // memory; unused vertices are not held. In 16-bit indices: 6 bytes a slot, 4 of its id.
+  const Mesh shared = sphere_mesh(10.0, 24, 32, 0.05);
+  Mesh soup = unwelded_mesh(shared);
+  soup.vertices.push_back(Vec3(1e3, 0.0, 0.0));  // used by no triangle
+  const RssBvh a(shared), b(soup);
+  expect_slots_are_the_mesh_triangles(a, shared);
+  expect_slots_are_the_mesh_triangles(b, soup);
+  ASSERT_EQ(a.nodes().size(), b.nodes().size());
+  EXPECT_EQ(a.memory_bytes(), b.memory_bytes());
+  std::size_t distinct_positions = 0;  // the shared mesh's used vertices, each compared with the earlier ones
+  for (std::size_t i = 0; i < shared.vertices.size(); ++i)
+    distinct_positions += std::none_of(shared.vertices.begin(), shared.vertices.begin() + static_cast<std::ptrdiff_t>(i),
+                                       [&](const Vec3& v) { return v == shared.vertices[i]; });
+  EXPECT_EQ(b.memory_bytes(), a.nodes().size() * sizeof(ccd::RssNode) + distinct_positions * sizeof(Vec3) +
+                                  shared.triangles.size() * (3 * sizeof(std::uint16_t) + sizeof(std::int32_t)));
+}
+
+TEST(RssBvh, WideIndicesBeyondSixteenBitsOfVertices) {
+  // 75,000 distinct vertices: 32-bit indices, 12 bytes a slot; the same triangles either way.
+  const Mesh soup = random_triangle_soup(25000, 60.0, 2.0, 77);
+  const RssBvh bvh(soup);
+  expect_slots_are_the_mesh_triangles(bvh, soup);
+  EXPECT_EQ(bvh.memory_bytes(), bvh.nodes().size() * sizeof(ccd::RssNode) + soup.vertices.size() * sizeof(Vec3) +
+                                    soup.triangles.size() * (3 * sizeof(std::int32_t) + sizeof(std::int32_t)));
 }
 
 TEST(RssBvh, RejectsBadInput) {

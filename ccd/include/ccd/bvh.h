@@ -94,10 +94,16 @@ class RssBvh {
 
   const std::vector<RssNode>& nodes() const { return nodes_; }
   const RssNode& node(std::int32_t i) const { return nodes_[static_cast<std::size_t>(i)]; }
-  // Triangle slot -> vertices, in leaf order.
-  const std::array<std::int32_t, 3>& slot_triangle(std::int32_t slot) const { return slot_triangles_[slot]; }
+  // Triangle slot -> vertices (indices into the hierarchy's own, vertex()), in leaf order.
+  std::array<std::int32_t, 3> slot_triangle(std::int32_t slot) const {
+    const std::size_t i = 3 * static_cast<std::size_t>(slot);
+    if (narrow_) return {narrow_slots_[i], narrow_slots_[i + 1], narrow_slots_[i + 2]};
+    return {wide_slots_[i], wide_slots_[i + 1], wide_slots_[i + 2]};
+  }
   // Triangle slot -> index in the mesh's triangle list.
   std::int32_t slot_triangle_id(std::int32_t slot) const { return slot_ids_[slot]; }
+  // The distinct positions of the vertices the triangles use, in the mesh's order (a soup
+  // that repeats a shared corner for each triangle holds it once).
   const Vec3& vertex(std::int32_t i) const { return vertices_[static_cast<std::size_t>(i)]; }
   const Vec3* vertex_data() const { return vertices_.data(); }
 
@@ -115,7 +121,12 @@ class RssBvh {
  private:
   std::vector<RssNode> nodes_;
   std::vector<Vec3> vertices_;
-  std::vector<std::array<std::int32_t, 3>> slot_triangles_;
+  // The slots' vertex indices, three a slot: in 16 bits where the vertices number at most
+  // kNarrowVertices (6 bytes a triangle instead of 12), else in 32.
+  static constexpr std::size_t kNarrowVertices = 65536;
+  bool narrow_ = false;
+  std::vector<std::uint16_t> narrow_slots_;
+  std::vector<std::int32_t> wide_slots_;
   std::vector<std::int32_t> slot_ids_;
   int depth_ = 0;
   Vec3 sphere_center_ = Vec3::Zero();
