@@ -376,7 +376,7 @@ TEST(RssBvh, HoldsEachDistinctVertexOnce) {
   expect_slots_are_the_mesh_triangles(b, soup);
   ASSERT_EQ(a.nodes().size(), b.nodes().size());
   EXPECT_EQ(a.memory_bytes(), b.memory_bytes());
-  std::size_t distinct_positions = 0;  // the shared mesh's used vertices, each compared with the earlier ones
+  std::size_t distinct_positions = 0;  // of the shared mesh, whose triangles use every vertex
   for (std::size_t i = 0; i < shared.vertices.size(); ++i)
     distinct_positions += std::none_of(shared.vertices.begin(), shared.vertices.begin() + static_cast<std::ptrdiff_t>(i),
                                        [&](const Vec3& v) { return v == shared.vertices[i]; });
