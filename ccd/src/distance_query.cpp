@@ -15,9 +15,9 @@ namespace {
 class Traversal {
  public:
   Traversal(const RssBvh& a, const RssBvh& b, const Pose& a_to_b, int stop_depth, FrontList& front,
-            const FrontAging* aging, const FrontKeeping& keeping)
+            const FrontAging* aging, const FrontKeeping& keeping, bool long_axes)
       : a_(a), b_(b), pose_(a_to_b), stop_depth_(stop_depth), front_(front), aging_(aging), keeping_(keeping),
-        now_(aging != nullptr ? aging->time : 0.0) {}
+        long_axes_(long_axes), now_(aging != nullptr ? aging->time : 0.0) {}
 
   DistanceResult run(const FrontList& start, double cutoff) {
     front_.clear();
@@ -75,7 +75,8 @@ class Traversal {
   // (node_pair_bound.h); the exact RSS distance only when `exact` asks for it.
   SlabBound bv_distance(std::int32_t ia, std::int32_t ib, double cutoff, bool exact) {
     ++result_.bv_tests;
-    return node_pair_bound(a_.node(ia), b_.node(ib), pose_, cutoff, exact);
+    PlacedNode a(a_.node(ia), &pose_), b(b_.node(ib), nullptr);
+    return node_pair_bound(a, b, pose_, cutoff, exact, long_axes_).slab;
   }
 
   // da = FrontNode::kTrianglePair for a triangle pair.
@@ -172,6 +173,7 @@ class Traversal {
   FrontList& front_;
   const FrontAging* aging_;
   const FrontKeeping& keeping_;
+  const bool long_axes_;
   const double now_;
   DistanceResult result_;
 };
@@ -180,8 +182,8 @@ class Traversal {
 
 DistanceResult distance_query(const RssBvh& a, const RssBvh& b, const Pose& a_to_b, const FrontList& start,
                               int stop_depth, FrontList& front, const FrontAging* aging, double cutoff,
-                              const FrontKeeping& keeping) {
-  return Traversal(a, b, a_to_b, stop_depth, front, aging, keeping).run(start, cutoff);
+                              const FrontKeeping& keeping, bool long_axes) {
+  return Traversal(a, b, a_to_b, stop_depth, front, aging, keeping, long_axes).run(start, cutoff);
 }
 
 FrontList root_front(const RssBvh& moving) {

@@ -30,6 +30,7 @@ RssCaTocOptions rssca_toc_options(const MethodSettings& settings) {
     else if (key == "split_by_reach") o.split_by_reach = setting_switch(m, key, value);
     else if (key == "step_aging") o.step_aging = setting_switch(m, key, value);
     else if (key == "split_ratio") o.split_ratio = setting_number(m, key, value, 0.0, 1e3);
+    else if (key == "split_by_breadth") o.split_by_breadth = setting_switch(m, key, value);
     else if (key == "contact_margin") o.contact_margin = setting_number(m, key, value, 0.0, 0.999);
     else if (key == "memory_budget") o.memory_budget = setting_number(m, key, value, 0.0, 1e9);
     else if (key == "memory_floor") o.memory_floor = setting_number(m, key, value, 0.0, 1e12);

@@ -241,8 +241,9 @@ class TocSearch {
     ++result_.stats.bv_tests;
     PlacedNode& na = placed_[static_cast<std::size_t>(pa)];
     PlacedNode& nb = placed_[static_cast<std::size_t>(pb)];
-    const double split_distance =
-        std::max(threshold_, options_.split_ratio * (na.sphere_radius() + nb.sphere_radius()));
+    const double size = options_.split_by_breadth ? na.node().breadth_radius() + nb.node().breadth_radius()
+                                                  : na.sphere_radius() + nb.sphere_radius();
+    const double split_distance = std::max(threshold_, options_.split_ratio * size);
     const NodePairBound bound =
         node_pair_bound(na, nb, pose_, split_distance, options_.exact_rss, options_.long_axes,
                         options_.origin_line && origin_line_.length > 0.0 ? &origin_line_ : nullptr);
@@ -413,14 +414,16 @@ CcdResult RssCaToc::query(const CcdQuery& query) {
   if (!search.run(start, &toc, &contact)) return result;
   // The pair found is within the threshold; report the closest pair at that time: a
   // distance query from what is left of the search, looking only for pairs closer than the
-  // one found (none can be when the pair found touches), keeping no front of its own.
+  // one found (none can be when the pair found touches), keeping no front of its own; with
+  // the long axes as the search has them (two flat sides of slivers that meet hold many
+  // pairs about as close as the contact, which the six axes alone split to their triangles).
   DistanceResult closest;
   if (contact.points.distance > 0.0) {
     search.remaining_front(contact.points.distance, start_front_);
     FrontKeeping no_front;
     no_front.max_entries = 0;
     closest = distance_query(*moving_, *fixed_, motion.at(toc), start_front_, kFullDepth, unused_front_, nullptr,
-                             contact.points.distance, no_front);
+                             contact.points.distance, no_front, options_.long_axes);
   }
   result.stats.bv_tests += closest.bv_tests;
   result.stats.tri_tests += closest.tri_tests;

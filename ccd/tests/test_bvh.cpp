@@ -441,6 +441,30 @@ TEST(DistanceQuery, ClosedMeshesNearContact) {
   }
 }
 
+TEST(DistanceQuery, LongAxesKeepTheDistanceExactAndSpareSlivers) {
+  // Two sliver cylinders (each triangle as long as the cylinder) crossing at random just
+  // apart or just touching: with the long axes the query still finds the exact distance,
+  // and where the six axes alone leave crossing slivers to their triangles it tests fewer.
+  const Mesh m = sliver_cylinder(5.0, 100.0, 60);
+  const RssBvh bvh(m);
+  std::mt19937 rng(36);
+  std::int64_t tri_six = 0, tri_long = 0;
+  for (int i = 0; i < 12; ++i) {
+    Pose a_to_b = random_pose(rng, 1.0);
+    a_to_b.translation = Vec3(10.0 + uniform(rng, -0.05, 0.05), 0.0, 50.0) + random_vector(rng, 1.0) -
+                         a_to_b.rotation * Vec3(0.0, 0.0, 50.0);
+    SCOPED_TRACE("pose " + describe(a_to_b));
+    FrontList front;
+    const ccd::DistanceResult six = ccd::distance_query(bvh, bvh, a_to_b, ccd::root_front(bvh), ccd::kFullDepth, front);
+    const ccd::DistanceResult with_long = ccd::distance_query(bvh, bvh, a_to_b, ccd::root_front(bvh), ccd::kFullDepth,
+                                                              front, nullptr, INFINITY, {}, true);
+    expect_exact_distance(m, m, a_to_b, with_long, all_pairs(m, m, a_to_b));
+    tri_six += six.tri_tests;
+    tri_long += with_long.tri_tests;
+  }
+  EXPECT_LT(tri_long, tri_six) << "the long axes never spared a triangle pair";
+}
+
 TEST(DistanceQuery, RestartingFromAFrontIsExact) {
   std::mt19937 rng(41);
   const Mesh a = random_triangle_soup(300, 15.0, 6.0, 42);
@@ -643,23 +667,6 @@ void expect_added_axis_holds(const ccd::SlabBound& without, const ccd::SlabBound
   if (!expect_slab_below_exact(with, a, wa, ia, pose, b, wb, ib)) return;
   ++*separated;
   *wider += with.distance > without.distance + 1e-9;
-}
-
-// A cylinder's side as CAD exporters write it: one band of `slices` quads, each two
-// triangles as long as the cylinder.
-Mesh sliver_cylinder(double radius, double length, int slices) {
-  Mesh m;
-  for (int end = 0; end < 2; ++end)
-    for (int i = 0; i < slices; ++i) {
-      const double angle = 2.0 * M_PI * i / slices;
-      m.vertices.emplace_back(radius * std::cos(angle), radius * std::sin(angle), end * length);
-    }
-  for (int i = 0; i < slices; ++i) {
-    const int j = (i + 1) % slices;
-    m.triangles.push_back({i, j, slices + j});
-    m.triangles.push_back({i, slices + j, slices + i});
-  }
-  return m;
 }
 
 TEST(NodePairBound, LongAxesAreASlabBelowTheExactDistance) {

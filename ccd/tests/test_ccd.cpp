@@ -491,6 +491,9 @@ std::vector<MethodUnderTest> technique_variants() {
     v.push_back(rssca_toc_with(names[ratio == 0.0 ? 0 : ratio < 0.1 ? 1 : ratio < 2 ? 2 : 3], t));
   }
   t = {};
+  t.split_by_breadth = false;
+  v.push_back(rssca_toc_with("toc_no_split_by_breadth", t));
+  t = {};
   t.contact_margin = 0.5;
   v.push_back(rssca_toc_with("toc_contact_margin_half", t));
   t = {};
@@ -857,6 +860,7 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
                                                     {"memory_budget", "80"},
                                                     {"memory_floor", "1024"},
                                                     {"split_ratio", "0.5"},
+                                                    {"split_by_breadth", "off"},
                                                     {"contact_margin", "0.99"},
                                                     {"leaf_size", "4"},
                                                     {"hierarchy_split", "longest_axis"},
@@ -877,6 +881,7 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
   EXPECT_EQ(o.memory_budget, 80.0);
   EXPECT_EQ(o.memory_floor, 1024.0);
   EXPECT_EQ(o.split_ratio, 0.5);
+  EXPECT_FALSE(o.split_by_breadth);
   EXPECT_EQ(o.contact_margin, 0.99);
   EXPECT_EQ(o.bvh.max_leaf_triangles, 4);
   EXPECT_EQ(o.bvh.split, ccd::BvhOptions::Split::longest_axis);
@@ -905,6 +910,33 @@ TEST(RssCaTocInterface, HullBoundIsCorrectAndUsed) {
   int differ = 0;
   for (const CcdQuery& q : queries) differ += a.query(q).stats.bv_tests != b.query(q).stats.bv_tests;
   EXPECT_GT(differ, 0) << "the hull bound never changed a query's work";
+}
+
+TEST(RssCaTocInterface, SplitByBreadthIsCorrectAndSparesSlivers) {
+  // Two shafts of sliver triangles, each as long as the model, shot at each other: every
+  // answer correct against the reference with the split distance measured by the nodes'
+  // breadth and by their bounding spheres, and the breadth leaves fewer pairs to evaluate
+  // (by the spheres, bands of slivers that cross are split down to their triangles where
+  // they come within a hundredth of their length).
+  const Mesh shaft = normalized(sliver_cylinder(5.0, 100.0, 48));  // 96 triangles
+  RssCaTocOptions by_sphere;
+  by_sphere.split_by_breadth = false;
+  const std::vector<CcdQuery> queries = shoot_queries(31, 60);
+  const Tally breadth = run_and_check(rssca_toc_with("toc_split_by_breadth", {}), shaft, shaft, queries);
+  const Tally sphere = run_and_check(rssca_toc_with("toc_no_split_by_breadth", by_sphere), shaft, shaft, queries);
+  log_tally("shaft against shaft, split by breadth", breadth);
+  log_tally("shaft against shaft, split by bounding sphere", sphere);
+  EXPECT_GT(breadth.contacts, 5);
+  ccd::RssCaToc a(shaft, shaft), b(shaft, shaft, by_sphere);
+  std::int64_t work_breadth = 0, work_sphere = 0;
+  for (const CcdQuery& q : queries) {
+    const ccd::QueryStats sa = a.query(q).stats, sb = b.query(q).stats;
+    work_breadth += sa.bv_tests + sa.tri_tests;
+    work_sphere += sb.bv_tests + sb.tri_tests;
+  }
+  EXPECT_LT(work_breadth, work_sphere) << "splitting by breadth evaluated no fewer pairs";
+  std::cout << "[ work     ] pair evaluations: " << work_breadth << " by breadth, " << work_sphere
+            << " by bounding sphere\n";
 }
 
 TEST(RssCaTocInterface, MemoryBudgetRestartsTheSearch) {

@@ -155,6 +155,22 @@ Mesh torus_mesh(double major_radius, double minor_radius, int major_segments, in
   return mesh;
 }
 
+Mesh sliver_cylinder(double radius, double length, int slices) {
+  Mesh m;
+  m.name = "sliver_cylinder";
+  for (int end = 0; end < 2; ++end)
+    for (int i = 0; i < slices; ++i) {
+      const double angle = 2.0 * M_PI * i / slices;
+      m.vertices.emplace_back(radius * std::cos(angle), radius * std::sin(angle), end * length);
+    }
+  for (int i = 0; i < slices; ++i) {
+    const int j = (i + 1) % slices;
+    m.triangles.push_back({i, j, slices + j});
+    m.triangles.push_back({i, slices + j, slices + i});
+  }
+  return m;
+}
+
 Mesh box_mesh(const Vec3& half_size, int subdivisions) {
   Mesh mesh;
   mesh.name = "box";

@@ -48,6 +48,9 @@ Mesh sphere_mesh(double radius, int stacks, int slices, double bumps = 0.0);
 Mesh icosphere_mesh(double radius, int subdivisions);
 Mesh torus_mesh(double major_radius, double minor_radius, int major_segments, int minor_segments);
 Mesh box_mesh(const Vec3& half_size, int subdivisions);
+// A cylinder's side along z from 0 to `length`, as CAD exporters write a shaft: one band of
+// `slices` quads, each two sliver triangles as long as the cylinder (open at both ends).
+Mesh sliver_cylinder(double radius, double length, int slices);
 // The same triangles, each with its own three vertices (as STL files store them).
 Mesh unwelded_mesh(const Mesh& mesh);
 // `mesh` with a fin on the first edge of triangle `triangle`: one more triangle from that

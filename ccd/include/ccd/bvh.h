@@ -1,6 +1,7 @@
 // A bounding-volume hierarchy of rectangle swept spheres over one mesh (as PQP).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -56,6 +57,9 @@ struct RssNode {
   double sphere_radius() const {
     return 0.5 * std::sqrt(double(length[0]) * length[0] + double(length[1]) * length[1]) + radius;
   }
+  // The node's size across: the bounding-sphere radius of a square on the rectangle's shorter
+  // side, as sphere_radius() for a square node and far below it for a long thin one.
+  double breadth_radius() const { return 0.70710678118654752 * double(std::min(length[0], length[1])) + radius; }
 
   static constexpr int kFirstBits = 25;
   static constexpr std::int32_t kMaxFirst = (std::int32_t{1} << kFirstBits) - 1;  // ~16M triangles a model

@@ -58,12 +58,14 @@ struct FrontAging {
 // The stopping front is written to `front` (cleared first; may not alias `start`).
 // Without `aging` every start pair is tested again. With a finite `cutoff` only pairs
 // closer than it are looked for (a known contact's distance): when none is, the result
-// keeps distance = cutoff and no triangle pair (tri_a = -1).
+// keeps distance = cutoff and no triangle pair (tri_a = -1). With `long_axes`, a pair the
+// six rectangle axes leave below the minimum is tried along the cross product of the two
+// long axes too (node_pair_bound.h): the same distance, fewer pairs where slivers cross.
 DistanceResult distance_query(const RssBvh& a, const RssBvh& b, const Pose& a_to_b,
                               const FrontList& start, int stop_depth, FrontList& front,
                               const FrontAging* aging = nullptr,
                               double cutoff = std::numeric_limits<double>::infinity(),
-                              const FrontKeeping& keeping = {});
+                              const FrontKeeping& keeping = {}, bool long_axes = false);
 
 // The front of a fresh query: the root pair.
 FrontList root_front(const RssBvh& moving);

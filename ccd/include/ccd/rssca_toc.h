@@ -52,10 +52,14 @@ struct RssCaTocOptions {
   // The features query starts from the waiting pairs that may be closer than the contact,
   // each judged by its own step's certificate; off: by eq. 3.5 over its whole wait.
   bool step_aging = true;
-  // A pair closer than split_ratio * (the sum of its two bounding-sphere radii) is split,
-  // a farther one advanced: far from each other, two children are no closer than their
-  // parents, so splitting would only double the work.
+  // A pair closer than split_ratio * (the sum of its two nodes' sizes) is split, a farther
+  // one advanced: far from each other, two children are no closer than their parents, so
+  // splitting would only double the work.
   double split_ratio = 0.01;
+  // A node's size there is its breadth (RssNode::breadth_radius): a long thin node's
+  // children are as thin as it and as close, so its length says little about what a split
+  // gains (ccd/README.md, "Splitting by breadth"). Off: its bounding-sphere radius.
+  bool split_by_breadth = true;
   // Steps keep every pair contact_margin * threshold apart, so the models never touch
   // before the reported time and a motion whose distance reaches that clearance is never
   // stepped over (ccd/README.md). Closer to 1 than RSS-CA's 0.9: each pair steps on its
@@ -80,7 +84,7 @@ struct RssCaTocOptions {
 
 // Reads "key=value" settings (stage1, directional, center_bound, long_axes, origin_line,
 // origin_support, exact_rss, plane_bound, leaf_vertices, hull_bound, hull_vertices, split_by_reach, step_aging,
-// split_ratio, contact_margin, max_evaluations, memory_budget, memory_floor, leaf_size,
+// split_ratio, split_by_breadth, contact_margin, max_evaluations, memory_budget, memory_floor, leaf_size,
 // hierarchy_split);
 // throws std::invalid_argument naming an unknown key or a bad value.
 RssCaTocOptions rssca_toc_options(const MethodSettings& settings);
