@@ -1,5 +1,6 @@
 #include "stability_cases.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -53,6 +54,41 @@ CaseMesh single_triangle(const std::string& file) {
   m.file = file;
   m.vertices = {{0.0, -0.5, -0.5}, {0.0, 0.5, -0.5}, {0.0, 0.0, 0.5}};
   m.triangles = {{0, 1, 2}};
+  return m;
+}
+
+// The nearest multiple of 2^-20: exact in single precision for |x| < 16.
+double dyadic(double x) { return std::round(x * 1048576.0) / 1048576.0; }
+
+// A closed prism, as CAD exporters write a shaft: a regular `sides`-gon of apothem 1
+// extruded from -32 to 32 along z (`along_y`: along y, the polygon then in x and z), each
+// side one quad of two sliver triangles as long as the shaft (64 by 0.1 at 64 sides), each
+// end fanned from its centre. The side facing +x (`facing` +1; -1: mirrored, facing -x) is
+// the plane x = facing, |w| <= h, its corners exact; every other vertex is rounded to a
+// dyadic number and lies at least 0.001 short of that plane.
+CaseMesh shaft(const std::string& file, int sides, double facing, bool along_y) {
+  CaseMesh m;
+  m.file = file;
+  const double h = dyadic(std::tan(kPi / sides));
+  const double radius = 1.0 / std::cos(kPi / sides);
+  for (double end : {-32.0, 32.0})
+    for (int k = 0; k < sides; ++k) {
+      const double angle = kPi * (2 * k + 1) / sides;  // the side from k = sides - 1 to 0 faces +x
+      const bool corner = k == 0 || k == sides - 1;
+      const double x = corner ? 1.0 : dyadic(radius * std::cos(angle));
+      const double w = corner ? (k == 0 ? h : -h) : dyadic(radius * std::sin(angle));
+      m.vertices.push_back(along_y ? Vec3(facing * x, end, w) : Vec3(facing * x, w, end));
+    }
+  const auto n = static_cast<std::int32_t>(sides);
+  m.vertices.push_back(along_y ? Vec3(0.0, -32.0, 0.0) : Vec3(0.0, 0.0, -32.0));
+  m.vertices.push_back(along_y ? Vec3(0.0, 32.0, 0.0) : Vec3(0.0, 0.0, 32.0));
+  for (std::int32_t k = 0; k < n; ++k) {
+    const std::int32_t j = (k + 1) % n;
+    m.triangles.push_back({k, j, n + j});
+    m.triangles.push_back({k, n + j, n + k});
+    m.triangles.push_back({2 * n, j, k});
+    m.triangles.push_back({2 * n + 1, n + k, n + j});
+  }
   return m;
 }
 
@@ -414,6 +450,23 @@ std::vector<StabilityCase> stability_cases() {
     c.motion = translation(p0, p1);
     c.distance = boxes_translating(p0, p1, Vec3::Zero(), Vec3::Constant(h), Vec3::Zero(), Vec3::Constant(h));
     approach(c, 6.0 * h, h, 2.0 * h, 1.0);
+    out.push_back(c);
+  }
+
+  {
+    // Two shafts of sliver triangles (CAD's way of writing a cylinder) cross at right
+    // angles: the moving one along z, its axis at x = -s, s from 6 to 1; the fixed one
+    // along y about the origin. Every point of the moving shaft has x <= 1 - s and every
+    // point of the fixed one x >= -1, and their facing sides (x = 1 - s and x = -1) overlap
+    // where the shafts cross, so the distance is s - 2.
+    StabilityCase c = base("crossing_shafts", "mesh",
+                           "shafts of 64 sliver quads with fanned ends cross at right angles; flat sides meet");
+    c.moving = shaft(c.name + "-moving.obj", 64, 1.0, false);
+    c.fixed = shaft(c.name + "-fixed.obj", 64, -1.0, true);
+    const Vec3 p0(-6.0, 0.0, 0.0), p1(-1.0, 0.0, 0.0);
+    c.motion = translation(p0, p1);
+    c.distance = [=](double t) { return std::max(0.0, -lerp(p0, p1, t).x() - 2.0); };
+    approach(c, 6.0, 1.0, 2.0, 1.0);
     out.push_back(c);
   }
 
