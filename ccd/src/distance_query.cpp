@@ -75,8 +75,7 @@ class Traversal {
   // (node_pair_bound.h); the exact RSS distance only when `exact` asks for it.
   SlabBound bv_distance(std::int32_t ia, std::int32_t ib, double cutoff, bool exact) {
     ++result_.bv_tests;
-    PlacedNode a(a_.node(ia), &pose_), b(b_.node(ib), nullptr);
-    return node_pair_bound(a, b, pose_, cutoff, exact, long_axes_).slab;
+    return node_pair_bound(a_.node(ia), b_.node(ib), pose_, cutoff, exact, long_axes_);
   }
 
   // da = FrontNode::kTrianglePair for a triangle pair.

@@ -103,9 +103,9 @@ NodePairBound node_pair_bound(PlacedNode& a, PlacedNode& b, const Pose& a_to_b, 
 
 // The slab alone, for two nodes placed for this pair alone.
 inline SlabBound node_pair_bound(const RssNode& na, const RssNode& nb, const Pose& a_to_b, double cutoff,
-                                 bool exact) {
+                                 bool exact, bool long_axes) {
   PlacedNode a(na, &a_to_b), b(nb, nullptr);
-  return node_pair_bound(a, b, a_to_b, cutoff, exact).slab;
+  return node_pair_bound(a, b, a_to_b, cutoff, exact, long_axes).slab;
 }
 
 // A leaf's own vertices against the other node's plane: along the other node's unit
