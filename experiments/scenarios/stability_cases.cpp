@@ -65,7 +65,8 @@ double dyadic(double x) { return std::round(x * 1048576.0) / 1048576.0; }
 // side one quad of two sliver triangles as long as the shaft (64 by 0.1 at 64 sides), each
 // end fanned from its centre. The side facing +x (`facing` +1; -1: mirrored, facing -x) is
 // the plane x = facing, |w| <= h, its corners exact; every other vertex is rounded to a
-// dyadic number and lies at least 0.001 short of that plane.
+// dyadic number and lies short of that plane (by 0.0096 and more at 64 sides, far beyond
+// the rounding's 2^-21).
 CaseMesh shaft(const std::string& file, int sides, double facing, bool along_y) {
   CaseMesh m;
   m.file = file;
