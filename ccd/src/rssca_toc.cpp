@@ -28,6 +28,7 @@ RssCaTocOptions rssca_toc_options(const MethodSettings& settings) {
     else if (key == "hull_bound") o.hull_bound = setting_switch(m, key, value);
     else if (key == "hull_vertices") o.hull_vertices = static_cast<int>(setting_number(m, key, value, 4.0, 1e6));
     else if (key == "split_by_reach") o.split_by_reach = setting_switch(m, key, value);
+    else if (key == "breadth_ratio") o.breadth_ratio = setting_number(m, key, value, 0.0, 1e9);
     else if (key == "step_aging") o.step_aging = setting_switch(m, key, value);
     else if (key == "split_ratio") o.split_ratio = setting_number(m, key, value, 0.0, 1e3);
     else if (key == "split_by_breadth") o.split_by_breadth = setting_switch(m, key, value);

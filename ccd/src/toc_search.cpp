@@ -336,7 +336,7 @@ class TocSearch {
         for (std::int32_t sb = nb.first(); sb < nb.first() + nb.count(); ++sb) look_at(triangle_pair(sa, sb));
       return;
     }
-    const bool split_a = !na.is_leaf() && (nb.is_leaf() || prefer_a);
+    const bool split_a = !na.is_leaf() && (nb.is_leaf() || broader_or(prefer_a, na, nb));
     const std::int32_t c = split_a ? na.first() : nb.first();
     const std::int32_t p0 = split_a ? place_a(c) : place_b(c), p1 = split_a ? place_a(c + 1) : place_b(c + 1);
     const Evaluated first = split_a ? node_pair(c, p0, ib, placed_b) : node_pair(ia, placed_a, c, p0);
@@ -344,6 +344,18 @@ class TocSearch {
     const bool second_farther = first.bound.distance < second.bound.distance;
     look_at(second_farther ? second : first);
     look_at(second_farther ? first : second);
+  }
+
+  // The reach's choice of node to split decides only between nodes of about one breadth: a
+  // node more than breadth_ratio times as broad as the other is split (ccd/README.md,
+  // "Which node is split").
+  bool broader_or(bool prefer_a, const RssNode& na, const RssNode& nb) const {
+    const double ratio = options_.breadth_ratio;
+    if (!options_.split_by_reach || !(ratio > 0.0)) return prefer_a;
+    const double breadth_a = na.breadth_radius(), breadth_b = nb.breadth_radius();
+    if (breadth_a > ratio * breadth_b) return true;
+    if (breadth_b > ratio * breadth_a) return false;
+    return prefer_a;
   }
 
   void look_at(const Evaluated& e) {

@@ -170,13 +170,14 @@ Tally run_and_check(const MethodUnderTest& m, const Mesh& moving, const Mesh& fi
 
 // Scenario "shoot" queries: B turned at the origin (sometimes moved off it), A flying past
 // with the scenario's jitter of 25 (most collide); two in three paths are also moved
-// sideways by 40 to 90, for misses and near misses.
-std::vector<CcdQuery> shoot_queries(std::uint32_t seed, int count) {
+// sideways by 40 to 90, for misses and near misses. The orientation turns by `spin_angle`
+// (shoot-1's quarter turn unless given).
+std::vector<CcdQuery> shoot_queries(std::uint32_t seed, int count, double spin_angle = 0.78539816339744831) {
   std::mt19937 rng(seed);
   std::vector<CcdQuery> queries;
   for (int i = 0; i < count; ++i) {
     CcdQuery q;
-    q.moving = random_shoot_motion(rng, 150.0, 25.0);
+    q.moving = random_shoot_motion(rng, 150.0, 25.0, spin_angle);
     if (i % 3 != 0) {
       const Vec3 direction = q.moving.linear_velocity().normalized();
       Vec3 side = random_unit_vector(rng);
@@ -474,6 +475,12 @@ std::vector<MethodUnderTest> technique_variants() {
   t = {};
   t.split_by_reach = false;
   v.push_back(rssca_toc_with("toc_no_split_by_reach", t));
+  t = {};
+  t.breadth_ratio = 0.0;
+  v.push_back(rssca_toc_with("toc_no_breadth_ratio", t));
+  t = {};
+  t.breadth_ratio = 1.0;  // the broader node always: the reach never decides
+  v.push_back(rssca_toc_with("toc_breadth_ratio_1", t));
   t = {};
   t.step_aging = false;
   v.push_back(rssca_toc_with("toc_no_step_aging", t));
@@ -856,6 +863,7 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
                                                     {"hull_bound", "off"},
                                                     {"hull_vertices", "64"},
                                                     {"split_by_reach", "off"},
+                                                    {"breadth_ratio", "2.5"},
                                                     {"step_aging", "off"},
                                                     {"memory_budget", "80"},
                                                     {"memory_floor", "1024"},
@@ -877,6 +885,7 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
   EXPECT_FALSE(o.hull_bound);
   EXPECT_EQ(o.hull_vertices, 64);
   EXPECT_FALSE(o.split_by_reach);
+  EXPECT_EQ(o.breadth_ratio, 2.5);
   EXPECT_FALSE(o.step_aging);
   EXPECT_EQ(o.memory_budget, 80.0);
   EXPECT_EQ(o.memory_floor, 1024.0);
@@ -892,6 +901,7 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
   EXPECT_THROW(ccd::rssca_toc_options({{"split_ratio", "-1"}}), std::invalid_argument);
   EXPECT_THROW(ccd::rssca_toc_options({{"contact_margin", "1"}}), std::invalid_argument);
   EXPECT_THROW(ccd::rssca_toc_options({{"hull_vertices", "3"}}), std::invalid_argument);
+  EXPECT_THROW(ccd::rssca_toc_options({{"breadth_ratio", "-1"}}), std::invalid_argument);
 }
 
 TEST(RssCaTocInterface, HullBoundIsCorrectAndUsed) {
@@ -937,6 +947,33 @@ TEST(RssCaTocInterface, SplitByBreadthIsCorrectAndSparesSlivers) {
   EXPECT_LT(work_breadth, work_sphere) << "splitting by breadth evaluated no fewer pairs";
   std::cout << "[ work     ] pair evaluations: " << work_breadth << " by breadth, " << work_sphere
             << " by bounding sphere\n";
+}
+
+TEST(RssCaTocInterface, BreadthRatioIsCorrectAndSparesSliverRods) {
+  // Two thin rods of sliver triangles, each as long as the model, shot at each other: every
+  // answer correct against the reference with the broader node split beyond breadth_ratio
+  // and with the reach alone deciding, and the ratio leaves fewer pairs to evaluate (by the
+  // reach alone, a rod's narrow bands seen edge-on are split down to single slivers, each
+  // then stepped against a whole broad band of the other rod).
+  const Mesh rod = normalized(sliver_cylinder(2.0, 100.0, 80));  // 160 triangles
+  RssCaTocOptions reach_alone;
+  reach_alone.breadth_ratio = 0.0;
+  const std::vector<CcdQuery> queries = shoot_queries(37, 30, 3.0);  // shoot-4's fast spin
+  const Tally ratio = run_and_check(rssca_toc_with("toc_breadth_ratio", {}), rod, rod, queries);
+  const Tally reach = run_and_check(rssca_toc_with("toc_no_breadth_ratio", reach_alone), rod, rod, queries);
+  log_tally("rod against rod, broader node split beyond the ratio", ratio);
+  log_tally("rod against rod, the reach alone", reach);
+  EXPECT_GT(ratio.contacts, 5);
+  ccd::RssCaToc a(rod, rod), b(rod, rod, reach_alone);
+  std::int64_t work_ratio = 0, work_reach = 0;
+  for (const CcdQuery& q : queries) {
+    const ccd::QueryStats sa = a.query(q).stats, sb = b.query(q).stats;
+    work_ratio += sa.bv_tests + sa.tri_tests;
+    work_reach += sb.bv_tests + sb.tri_tests;
+  }
+  EXPECT_LT(work_ratio, work_reach) << "the breadth ratio evaluated no fewer pairs";
+  std::cout << "[ work     ] pair evaluations: " << work_ratio << " with the breadth ratio, " << work_reach
+            << " by the reach alone\n";
 }
 
 TEST(RssCaTocInterface, MemoryBudgetRestartsTheSearch) {

@@ -83,6 +83,7 @@ SWEEPS = {
         ("hull_bound=off", ["hull_bound=off"]),
         ("hull_vertices=32", ["hull_vertices=32"]),
         ("split_by_reach=off", ["split_by_reach=off"]),
+        ("breadth_ratio=0", ["breadth_ratio=0"]),
         ("step_aging=off", ["step_aging=off"]),
         ("memory_budget=100", ["memory_budget=100"]),
         ("split_ratio=0.003", ["split_ratio=0.003"]),

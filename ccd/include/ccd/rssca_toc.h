@@ -49,6 +49,12 @@ struct RssCaTocOptions {
   bool hull_bound = true;
   int hull_vertices = 128;  // the most vertices of a hull kept for GJK's scans (NodeHulls)
   bool split_by_reach = true;  // split the node reaching farther along the bound's axis; off: the larger (PQP)
+  // With split_by_reach: a node more than breadth_ratio times as broad as the other
+  // (RssNode::breadth_radius) is split whatever the reach, which then decides only between
+  // nodes of about one size. Edge-on, a narrow node reaches farther along the axis than a
+  // broad curved band face-on, so the reach alone splits the narrow side down to its leaves
+  // while the band stays whole (ccd/README.md, "Which node is split"). 0: the reach always.
+  double breadth_ratio = 4.0;
   // The features query starts from the waiting pairs that may be closer than the contact,
   // each judged by its own step's certificate; off: by eq. 3.5 over its whole wait.
   bool step_aging = true;
@@ -83,8 +89,8 @@ struct RssCaTocOptions {
 };
 
 // Reads "key=value" settings (stage1, directional, center_bound, long_axes, origin_line,
-// origin_support, exact_rss, plane_bound, leaf_vertices, hull_bound, hull_vertices, split_by_reach, step_aging,
-// split_ratio, split_by_breadth, contact_margin, max_evaluations, memory_budget, memory_floor, leaf_size,
+// origin_support, exact_rss, plane_bound, leaf_vertices, hull_bound, hull_vertices, split_by_reach,
+// breadth_ratio, step_aging, split_ratio, split_by_breadth, contact_margin, max_evaluations, memory_budget, memory_floor, leaf_size,
 // hierarchy_split);
 // throws std::invalid_argument naming an unknown key or a bad value.
 RssCaTocOptions rssca_toc_options(const MethodSettings& settings);
