@@ -922,58 +922,52 @@ TEST(RssCaTocInterface, HullBoundIsCorrectAndUsed) {
   EXPECT_GT(differ, 0) << "the hull bound never changed a query's work";
 }
 
-TEST(RssCaTocInterface, SplitByBreadthIsCorrectAndSparesSlivers) {
-  // Two shafts of sliver triangles, each as long as the model, shot at each other: every
-  // answer correct against the reference with the split distance measured by the nodes'
-  // breadth and by their bounding spheres, and the breadth leaves fewer pairs to evaluate
-  // (by the spheres, bands of slivers that cross are split down to their triangles where
-  // they come within a hundredth of their length).
-  const Mesh shaft = normalized(sliver_cylinder(5.0, 100.0, 48));  // 96 triangles
-  RssCaTocOptions by_sphere;
-  by_sphere.split_by_breadth = false;
-  const std::vector<CcdQuery> queries = shoot_queries(31, 60);
-  const Tally breadth = run_and_check(rssca_toc_with("toc_split_by_breadth", {}), shaft, shaft, queries);
-  const Tally sphere = run_and_check(rssca_toc_with("toc_no_split_by_breadth", by_sphere), shaft, shaft, queries);
-  log_tally("shaft against shaft, split by breadth", breadth);
-  log_tally("shaft against shaft, split by bounding sphere", sphere);
-  EXPECT_GT(breadth.contacts, 5);
-  ccd::RssCaToc a(shaft, shaft), b(shaft, shaft, by_sphere);
-  std::int64_t work_breadth = 0, work_sphere = 0;
+// A setting of RSS-CA-ToC against another on `queries` of `mesh` against itself, each named
+// by what it does (`with`, `without`): every answer of both correct against the reference,
+// a few contacts among them, and `with` evaluating fewer pairs over all the queries.
+void expect_correct_and_fewer_evaluations(const std::string& shapes, const Mesh& mesh,
+                                          const std::vector<CcdQuery>& queries, const char* with_name,
+                                          const std::string& with, const RssCaTocOptions& with_options,
+                                          const char* without_name, const std::string& without,
+                                          const RssCaTocOptions& without_options) {
+  const Tally with_tally = run_and_check(rssca_toc_with(with_name, with_options), mesh, mesh, queries);
+  const Tally without_tally = run_and_check(rssca_toc_with(without_name, without_options), mesh, mesh, queries);
+  log_tally(shapes + ", " + with, with_tally);
+  log_tally(shapes + ", " + without, without_tally);
+  EXPECT_GT(with_tally.contacts, 5);
+  ccd::RssCaToc a(mesh, mesh, with_options), b(mesh, mesh, without_options);
+  std::int64_t work_with = 0, work_without = 0;
   for (const CcdQuery& q : queries) {
     const ccd::QueryStats sa = a.query(q).stats, sb = b.query(q).stats;
-    work_breadth += sa.bv_tests + sa.tri_tests;
-    work_sphere += sb.bv_tests + sb.tri_tests;
+    work_with += sa.bv_tests + sa.tri_tests;
+    work_without += sb.bv_tests + sb.tri_tests;
   }
-  EXPECT_LT(work_breadth, work_sphere) << "splitting by breadth evaluated no fewer pairs";
-  std::cout << "[ work     ] pair evaluations: " << work_breadth << " by breadth, " << work_sphere
-            << " by bounding sphere\n";
+  EXPECT_LT(work_with, work_without) << with << " evaluated no fewer pairs than " << without;
+  std::cout << "[ work     ] pair evaluations: " << work_with << " " << with << ", " << work_without << " "
+            << without << "\n";
+}
+
+TEST(RssCaTocInterface, SplitByBreadthIsCorrectAndSparesSlivers) {
+  // Two shafts of sliver triangles, each as long as the model, shot at each other: by their
+  // bounding spheres, bands of slivers that cross are split down to their triangles where
+  // they come within a hundredth of their length.
+  RssCaTocOptions by_sphere;
+  by_sphere.split_by_breadth = false;
+  expect_correct_and_fewer_evaluations("shaft against shaft", normalized(sliver_cylinder(5.0, 100.0, 48)),  // 96 triangles
+                                       shoot_queries(31, 60), "toc_split_by_breadth", "split by breadth", {},
+                                       "toc_no_split_by_breadth", "split by bounding sphere", by_sphere);
 }
 
 TEST(RssCaTocInterface, BreadthRatioIsCorrectAndSparesSliverRods) {
-  // Two thin rods of sliver triangles, each as long as the model, shot at each other: every
-  // answer correct against the reference with the broader node split beyond breadth_ratio
-  // and with the reach alone deciding, and the ratio leaves fewer pairs to evaluate (by the
-  // reach alone, a rod's narrow bands seen edge-on are split down to single slivers, each
-  // then stepped against a whole broad band of the other rod).
-  const Mesh rod = normalized(sliver_cylinder(2.0, 100.0, 80));  // 160 triangles
+  // Two thin rods of sliver triangles, each as long as the model, shot at each other at
+  // shoot-4's fast spin: by the reach alone, a rod's narrow bands seen edge-on are split
+  // down to single slivers, each then stepped against a whole broad band of the other rod.
   RssCaTocOptions reach_alone;
   reach_alone.breadth_ratio = 0.0;
-  const std::vector<CcdQuery> queries = shoot_queries(37, 30, 3.0);  // shoot-4's fast spin
-  const Tally ratio = run_and_check(rssca_toc_with("toc_breadth_ratio", {}), rod, rod, queries);
-  const Tally reach = run_and_check(rssca_toc_with("toc_no_breadth_ratio", reach_alone), rod, rod, queries);
-  log_tally("rod against rod, broader node split beyond the ratio", ratio);
-  log_tally("rod against rod, the reach alone", reach);
-  EXPECT_GT(ratio.contacts, 5);
-  ccd::RssCaToc a(rod, rod), b(rod, rod, reach_alone);
-  std::int64_t work_ratio = 0, work_reach = 0;
-  for (const CcdQuery& q : queries) {
-    const ccd::QueryStats sa = a.query(q).stats, sb = b.query(q).stats;
-    work_ratio += sa.bv_tests + sa.tri_tests;
-    work_reach += sb.bv_tests + sb.tri_tests;
-  }
-  EXPECT_LT(work_ratio, work_reach) << "the breadth ratio evaluated no fewer pairs";
-  std::cout << "[ work     ] pair evaluations: " << work_ratio << " with the breadth ratio, " << work_reach
-            << " by the reach alone\n";
+  expect_correct_and_fewer_evaluations("rod against rod", normalized(sliver_cylinder(2.0, 100.0, 80)),  // 160 triangles
+                                       shoot_queries(37, 30, 3.0), "toc_breadth_ratio",
+                                       "the broader node split beyond the ratio", {}, "toc_no_breadth_ratio",
+                                       "the reach alone", reach_alone);
 }
 
 TEST(RssCaTocInterface, MemoryBudgetRestartsTheSearch) {
