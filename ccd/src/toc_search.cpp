@@ -327,7 +327,8 @@ class TocSearch {
   // Evaluates a close pair's children now: the far ones advanced at once, the close ones
   // stacked, the nearer on top. The node kept is paired, as placed, with both children of
   // the other. `prefer_a`: the pair's choice of node to split (Evaluated::split_a) while
-  // neither is a leaf.
+  // neither is a leaf, overruled by breadth_ratio (broader_or): decided here, where only the
+  // pairs split pay for the two breadths, not every pair evaluated.
   void split(std::int32_t ia, std::int32_t placed_a, std::int32_t ib, std::int32_t placed_b, bool prefer_a) {
     const RssNode& na = a_.node(ia);
     const RssNode& nb = b_.node(ib);

@@ -90,8 +90,8 @@ struct RssCaTocOptions {
 
 // Reads "key=value" settings (stage1, directional, center_bound, long_axes, origin_line,
 // origin_support, exact_rss, plane_bound, leaf_vertices, hull_bound, hull_vertices, split_by_reach,
-// breadth_ratio, step_aging, split_ratio, split_by_breadth, contact_margin, max_evaluations, memory_budget, memory_floor, leaf_size,
-// hierarchy_split);
+// breadth_ratio, step_aging, split_ratio, split_by_breadth, contact_margin, max_evaluations,
+// memory_budget, memory_floor, leaf_size, hierarchy_split);
 // throws std::invalid_argument naming an unknown key or a bad value.
 RssCaTocOptions rssca_toc_options(const MethodSettings& settings);
 
@@ -126,7 +126,7 @@ class RssCaToc final : public CcdMethod {
     // A node pair's two nodes in the placed-node stack (node_pair_bound.h), and that
     // stack's size when the pair was pushed: what it placed after is its descendants'.
     std::int32_t placed_a, placed_b, placed_end;
-    bool split_a;  // which node a split divides (RssCaTocOptions::split_by_reach)
+    bool split_a;  // the node split_by_reach (or PQP's rule) would split; breadth_ratio may overrule it at the split
     SlabBound bound;
     Vec3 center_a;
     double radius, radius_bound;
