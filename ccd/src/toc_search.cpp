@@ -299,29 +299,45 @@ class TocSearch {
     if (candidate.distance > bound->distance) *bound = candidate;
   }
 
+  // A triangle placed at the time looked at, with its bounding sphere (and, on the moving
+  // side, its reach from the model origin): placed once for every pair of a leaf pair it is in.
+  struct PlacedTriangle {
+    Triangle triangle;
+    Vec3 center;
+    double radius;
+    double radius_bound;  // the moving side's only
+  };
+  PlacedTriangle place_triangle_a(std::int32_t slot) const {
+    return placed_triangle(slot_triangle_at(a_, slot, pose_), slot_radius_bound(a_, slot));
+  }
+  PlacedTriangle place_triangle_b(std::int32_t slot) const { return placed_triangle(slot_triangle_of(b_, slot), 0.0); }
+  static PlacedTriangle placed_triangle(const Triangle& triangle, double radius_bound) {
+    PlacedTriangle t{triangle, Vec3::Zero(), 0.0, radius_bound};
+    triangle_sphere(t.triangle, &t.center, &t.radius);
+    return t;
+  }
+
+  Evaluated triangle_pair(std::int32_t sa, std::int32_t sb) {
+    return triangle_pair(sa, place_triangle_a(sa), sb, place_triangle_b(sb));
+  }
+
   // Far, a triangle pair's bound is its spheres'; close, its planes' when they keep it
   // farther than the split distance; else its exact distance.
-  Evaluated triangle_pair(std::int32_t sa, std::int32_t sb) {
-    const Triangle tri_a = slot_triangle_at(a_, sa, pose_);
-    const Triangle tri_b = slot_triangle_of(b_, sb);
-    Vec3 center_a, center_b;
-    double ra, rb;
-    triangle_sphere(tri_a, &center_a, &ra);
-    triangle_sphere(tri_b, &center_b, &rb);
+  Evaluated triangle_pair(std::int32_t sa, const PlacedTriangle& ta, std::int32_t sb, const PlacedTriangle& tb) {
     // Every member given: a braced initializer that leaves one out has the pair zeroed first.
     auto evaluated = [&](const SlabBound& bound, double split_distance) -> Evaluated {
-      return {~sa, sb, -1, -1, 0, false, bound, center_a, ra, slot_radius_bound(a_, sa), split_distance};
+      return {~sa, sb, -1, -1, 0, false, bound, ta.center, ta.radius, ta.radius_bound, split_distance};
     };
-    const Vec3 between = center_b - center_a;
+    const Vec3 between = tb.center - ta.center;
     const double length = between.norm();
-    const double far = std::max(threshold_, options_.split_ratio * (ra + rb));
-    if (length - ra - rb > far) return evaluated({length - ra - rb, between / length}, far);
+    const double far = std::max(threshold_, options_.split_ratio * (ta.radius + tb.radius));
+    if (length - ta.radius - tb.radius > far) return evaluated({length - ta.radius - tb.radius, between / length}, far);
     if (options_.plane_bound) {
-      const SlabBound planes = triangle_plane_bound(tri_a, tri_b, center_a);
+      const SlabBound planes = triangle_plane_bound(ta.triangle, tb.triangle, ta.center);
       if (planes.distance > far) return evaluated(planes, far);
     }
     ++result_.stats.tri_tests;
-    return evaluated(slab_of(triangle_distance(tri_a, tri_b)), threshold_);
+    return evaluated(slab_of(triangle_distance(ta.triangle, tb.triangle)), threshold_);
   }
 
   // Evaluates a close pair's children now: the far ones advanced at once, the close ones
@@ -333,8 +349,12 @@ class TocSearch {
     const RssNode& na = a_.node(ia);
     const RssNode& nb = b_.node(ib);
     if (na.is_leaf() && nb.is_leaf()) {  // the BVTT's leaves: one triangle pair each
-      for (std::int32_t sa = na.first(); sa < na.first() + na.count(); ++sa)
-        for (std::int32_t sb = nb.first(); sb < nb.first() + nb.count(); ++sb) look_at(triangle_pair(sa, sb));
+      PlacedTriangle fixed[RssNode::kMaxCount];
+      for (std::int32_t k = 0; k < nb.count(); ++k) fixed[k] = place_triangle_b(nb.first() + k);
+      for (std::int32_t sa = na.first(); sa < na.first() + na.count(); ++sa) {
+        const PlacedTriangle moving = place_triangle_a(sa);
+        for (std::int32_t k = 0; k < nb.count(); ++k) look_at(triangle_pair(sa, moving, nb.first() + k, fixed[k]));
+      }
       return;
     }
     const bool split_a = !na.is_leaf() && (nb.is_leaf() || broader_or(prefer_a, na, nb));

@@ -510,6 +510,9 @@ std::vector<MethodUnderTest> technique_variants() {
   t.bvh.max_leaf_triangles = 1;
   v.push_back(rssca_toc_with("toc_leaf_size_1", t));
   t = {};
+  t.bvh.max_leaf_triangles = 2;
+  v.push_back(rssca_toc_with("toc_leaf_size_2", t));
+  t = {};
   t.bvh.split = ccd::BvhOptions::Split::longest_axis;
   v.push_back(rssca_toc_with("toc_longest_axis_hierarchy", t));
   t = {};

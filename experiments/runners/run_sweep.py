@@ -92,6 +92,7 @@ SWEEPS = {
         ("split_by_breadth=off", ["split_by_breadth=off"]),
         ("contact_margin=0.5", ["contact_margin=0.5"]),
         ("contact_margin=0.9", ["contact_margin=0.9"]),
+        ("leaf_size=2", ["leaf_size=2"]),
         ("leaf_size=4", ["leaf_size=4"]),
         ("hierarchy_split=longest_axis", ["hierarchy_split=longest_axis"]),
         ("all_off", ["stage1=off", "directional=off", "center_bound=off", "long_axes=off", "origin_line=off",

@@ -84,8 +84,13 @@ struct RssCaTocOptions {
   // only restarts, for memory too small to matter.
   double memory_floor = 65536.0;
   // The hierarchy: split by the area heuristic (bvh.h), which leaves fewer pairs to
-  // evaluate than PQP's rule (longest_axis, RSS-CA's) on every public model.
-  BvhOptions bvh{2, BvhOptions::Split::area_heuristic};
+  // evaluate than PQP's rule (longest_axis, RSS-CA's) on every public model, into leaves of
+  // up to three triangles (RSS-CA's: two). A leaf pair's triangles are placed once and most
+  // of its triangle pairs are settled by their spheres or planes, so the level of node pairs
+  // saved costs more than the triangle pairs it adds on every round model (the car pays
+  // 2-3%), and the hierarchy holds 0.83-0.88 nodes a triangle instead of 1.15-1.19
+  // (MEASUREMENTS.md, "Leaf sizes").
+  BvhOptions bvh{3, BvhOptions::Split::area_heuristic};
 };
 
 // Reads "key=value" settings (stage1, directional, center_bound, long_axes, origin_line,
