@@ -88,7 +88,7 @@ struct RssCaTocOptions {
   // up to three triangles (RSS-CA's: two). A leaf pair's triangles are placed once and most
   // of its triangle pairs are settled by their spheres or planes, so the level of node pairs
   // saved costs more than the triangle pairs it adds on every round model (the car pays
-  // 2-3%), and the hierarchy holds 0.83-0.88 nodes a triangle instead of 1.15-1.19
+  // 2-3.5%), and the hierarchy holds 0.83-0.88 nodes a triangle instead of 1.15-1.19
   // (MEASUREMENTS.md, "Leaf sizes").
   BvhOptions bvh{3, BvhOptions::Split::area_heuristic};
 };
