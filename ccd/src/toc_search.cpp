@@ -10,6 +10,7 @@
 #include "ccd/motion_bound.h"
 #include "ccd/node_hulls.h"
 #include "ccd/rssca_toc.h"
+#include "ccd/time_heap.h"
 #include "node_pair_bound.h"
 #include "origin_support.h"
 #include "round_up.h"
@@ -46,7 +47,7 @@ class TocSearch {
     QueryStats& stats = result_.stats;
     while (!queue_.empty()) {
       if (queue_.size() > max_waiting_ - max_waiting_ / 4) restart();
-      const TimedPair next = pop_earliest();
+      const TimedPair next = time_heap_pop(queue_);
       ++stats.iterations[2];
       now_ = next.time;
       pose_ = poses_.at(now_);
@@ -177,52 +178,8 @@ class TocSearch {
       const std::size_t grown = std::max<std::size_t>(64, queue_.size() + queue_.size() / 4);
       queue_.reserve(queue_.size() < max_waiting_ ? std::min(grown, max_waiting_) : grown);
     }
-    queue_.emplace_back();
-    sift_up(queue_.size() - 1, p);
+    time_heap_push(queue_, p);
   }
-
-  // The heap's two operations, written out so a pair is copied once into its slot (through
-  // std::push_heap's temporary a query took 2-3% longer). Four children a slot, 4i + 1 to
-  // 4i + 4: half a binary heap's levels for the hole to sink through, and the four side
-  // by side in memory. Takes the earliest pair off the heap.
-  TimedPair pop_earliest() {
-    const TimedPair top = queue_.front();
-    const TimedPair last = queue_.back();
-    queue_.pop_back();
-    const std::size_t size = queue_.size();
-    if (size == 0) return top;
-    // The hole left at the root sinks along the earliest children to a leaf, where `last`
-    // goes in and rises to its place.
-    std::size_t hole = 0;
-    for (std::size_t first = 1; first < size; first = kChildren * hole + 1) {
-      std::size_t earliest = first;
-      double earliest_time = queue_[first].time;
-      const std::size_t end = std::min(first + kChildren, size);
-      for (std::size_t c = first + 1; c < end; ++c) {  // without branches: which child is earliest is a coin toss
-        const double t = queue_[c].time;
-        const bool earlier = t < earliest_time;
-        earliest = earlier ? c : earliest;
-        earliest_time = earlier ? t : earliest_time;
-      }
-      queue_[hole] = queue_[earliest];
-      hole = earliest;
-    }
-    sift_up(hole, last);
-    return top;
-  }
-
-  // Puts `p` at `hole` of the heap or above it, moving the later pairs on its way down.
-  void sift_up(std::size_t hole, const TimedPair& p) {
-    while (hole > 0) {
-      const std::size_t parent = (hole - 1) / kChildren;
-      if (!(queue_[parent].time > p.time)) break;
-      queue_[hole] = queue_[parent];
-      hole = parent;
-    }
-    queue_[hole] = p;
-  }
-
-  static constexpr std::size_t kChildren = 4;
 
   // Places node `i` of the moving (fixed) model at the time looked at; returns its index
   // in placed_.

@@ -9,7 +9,7 @@ target_link_libraries(ccd_test_support PUBLIC ccd)
 # The benchmark meshes are read in place (never copied); tests skip when the folder is absent.
 set(CCD_MODELS_DIR "${PROJECT_SOURCE_DIR}/../shared/models")
 
-foreach(topic mesh distance gjk bvh motion_bound ccd)
+foreach(topic mesh distance gjk bvh motion_bound time_heap ccd)
   add_executable(test_${topic} test_${topic}.cpp)
   target_link_libraries(test_${topic} PRIVATE ccd ccd_test_support GTest::gtest_main)
   target_compile_definitions(test_${topic} PRIVATE CCD_MODELS_DIR="${CCD_MODELS_DIR}")

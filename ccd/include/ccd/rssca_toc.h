@@ -148,7 +148,7 @@ class RssCaToc final : public CcdMethod {
   std::shared_ptr<const NodeHulls> fixed_hulls_;
   RssCaTocOptions options_;
   // Kept between queries so a warm query allocates nothing.
-  std::vector<TimedPair> queue_;  // a heap of four children a slot, earliest time on top
+  std::vector<TimedPair> queue_;  // time_heap.h: the earliest time on top
   std::size_t max_waiting_ = 0;   // pairs the heap may hold, from options_.memory_budget
   std::vector<EvaluatedPair> stack_;  // pairs looked at within one time
   std::vector<PlacedNode> placed_;    // the nodes of the stack's pairs, placed at that time
