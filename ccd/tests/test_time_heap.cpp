@@ -2,7 +2,6 @@
 // through heaps of one level to several, pushes and pops interleaved as the search does.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <random>
 #include <set>
 #include <vector>
