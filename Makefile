@@ -23,6 +23,9 @@ ifeq ($(QUICK),1)
   SWEEP_ABLATION_MODELS ?= golf.obj
   SCALING_ARGS ?= --frames 3 --sizes 2
   FRAMES_LIMIT := 20
+  SEED_SWEEP_SEEDS ?= 200-201
+  SEED_SWEEP_BENCH ?= 1
+  SEED_SWEEP_MIN_TIME ?= 0.1
   # fcl on every frame of the quick set, as every other method (check_results.py --frames 20).
   FCL_EXTRA_FRAMES ?= 20
   MIN_TIME ?= 0.1
@@ -192,6 +195,24 @@ seed-check: deps build
 	  --frames-dir $(FRAMES_DIR) --sets "$(SEED_SETS)" --seed $(SEED) --out-dir $(SEED_DIR)/frames --python $(PYTHON)
 	$(call CHECK_CELLS,$(SEED_DIR),$(foreach s,$(SEED_SETS),$(s)-seed$(SEED)),make seed-check \
 	  SEED=$(SEED)$(if $(QUICK), QUICK=$(QUICK)),DROP_ARGS="$(DROP_ARGS) --seed $(SEED)")
+
+# The no-spike target on many seeds, quickly (experiments/runners/seed_sweep.py): each of
+# SEED_SETS drawn again with every seed of SEED_SWEEP_SEEDS, on every model, SEED_SWEEP_METHOD
+# alone; the cells ranked by their worst frame's evaluations over the median frame's (counts:
+# the same on any machine), then the SEED_SWEEP_BENCH cells of the largest ratios timed by
+# ccd-bench --goals against references. Into SEED_SWEEP_DIR, results/ untouched. Thirty seeds
+# of three sets on the eight models: 5 min 35 s on this machine.
+SEED_SWEEP_SEEDS ?= 200-229
+SEED_SWEEP_METHOD ?= rssca-toc
+SEED_SWEEP_BENCH ?= 10
+SEED_SWEEP_MIN_TIME ?= 2
+SEED_SWEEP_DIR ?= $(BUILD_DIR)/seed-sweep
+.PHONY: seed-sweep
+seed-sweep: deps build
+	$(PYTHON) experiments/runners/seed_sweep.py --build-dir $(BUILD_DIR) --models-dir $(MODELS_DIR) \
+	  --frames-dir $(FRAMES_DIR) --gen-frames $(SHARED_DIR)/bench/gen_frames.py --sets "$(SEED_SETS)" \
+	  --seeds $(SEED_SWEEP_SEEDS) --models $(MODELS) --method $(SEED_SWEEP_METHOD) --bench $(SEED_SWEEP_BENCH) \
+	  --min-time $(SEED_SWEEP_MIN_TIME) --out-dir $(SEED_SWEEP_DIR) --python $(PYTHON)
 
 # The cells and the goals on frames from distributions the public sets do not cover
 # (ccd/MEASUREMENTS.md, "Other distributions"), each drawn by gen_frames.py with SEED:

@@ -106,6 +106,10 @@ def ratio_to(other, limit):
     return check
 
 
+# The no-spike target: a cell's worst frame at most this many times its median.
+SPIKE_FACTOR = 10
+
+
 def no_spikes(key, cells, memory):
     c = cells.get(key + (IMPROVED,))
     if c is None or not c.ran():
@@ -124,7 +128,8 @@ def no_spikes(key, cells, memory):
         usual = statistics.median(c.evaluations[k] for k in among)
         work = (f" (frame {c.rows[worst]['frame']}: {c.evaluations[worst]:,} evaluations, "
                 f"{c.evaluations[worst] / max(usual, 1):.1f} x {of_work})")
-    return f"worst {c.worst():.3f} ms{work}, {of} {median:.3f} ms", f"worst <= 10 x {of}", c.worst() <= 10 * median
+    return (f"worst {c.worst():.3f} ms{work}, {of} {median:.3f} ms", f"worst <= {SPIKE_FACTOR} x {of}",
+            c.worst() <= SPIKE_FACTOR * median)
 
 
 # Public sets drawn from another public set's distribution with a seed of their own
