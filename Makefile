@@ -26,6 +26,7 @@ ifeq ($(QUICK),1)
   SEED_SWEEP_SEEDS ?= 200-201
   SEED_SWEEP_BENCH ?= 1
   SEED_SWEEP_MIN_TIME ?= 0.1
+  SEED_SWEEP_DIR ?= $(BUILD_DIR)/quick-seed-sweep
   # fcl on every frame of the quick set, as every other method (check_results.py --frames 20).
   FCL_EXTRA_FRAMES ?= 20
   MIN_TIME ?= 0.1
@@ -124,7 +125,8 @@ build: $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
 # Unit tests, then the quick set through the same commands as the full run, checked; then
-# the quick set's cells again through GNU parallel, whose answers must be the serial run's.
+# the quick set's cells again through GNU parallel, whose answers must be the serial run's;
+# then the seed sweep's quick form on the real tools (two seeds, two models, one cell timed).
 QUICK_PARALLEL_DIR := $(BUILD_DIR)/quick-results-parallel
 test: deps build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
@@ -134,6 +136,7 @@ test: deps build
 	$(MAKE) --no-print-directory cells run-cells merge QUICK=1 RUN_WITH=parallel RESULTS_DIR=$(QUICK_PARALLEL_DIR)
 	$(PYTHON) experiments/checks/check_same_answers.py $(BUILD_DIR)/quick-results $(QUICK_PARALLEL_DIR)
 	$(PYTHON) -m pytest -q analysis/tests experiments/tests
+	$(MAKE) --no-print-directory seed-sweep QUICK=1
 
 # Every scenario from scratch: references, every cell, then the rest, into RESULTS_DIR.
 # RUN_WITH=slurm stops after writing the job script: submit it, then `make finish`.
@@ -212,7 +215,8 @@ seed-sweep: deps build
 	$(PYTHON) experiments/runners/seed_sweep.py --build-dir $(BUILD_DIR) --models-dir $(MODELS_DIR) \
 	  --frames-dir $(FRAMES_DIR) --gen-frames $(SHARED_DIR)/bench/gen_frames.py --sets "$(SEED_SETS)" \
 	  --seeds $(SEED_SWEEP_SEEDS) --models $(MODELS) --method $(SEED_SWEEP_METHOD) --bench $(SEED_SWEEP_BENCH) \
-	  --min-time $(SEED_SWEEP_MIN_TIME) --out-dir $(SEED_SWEEP_DIR) --python $(PYTHON)
+	  --min-time $(SEED_SWEEP_MIN_TIME) --out-dir $(SEED_SWEEP_DIR) --python $(PYTHON) \
+	  --command "make seed-sweep SEED_SWEEP_SEEDS=$(SEED_SWEEP_SEEDS) SEED_SWEEP_METHOD=$(SEED_SWEEP_METHOD)$(if $(QUICK), QUICK=$(QUICK))"
 
 # The cells and the goals on frames from distributions the public sets do not cover
 # (ccd/MEASUREMENTS.md, "Other distributions"), each drawn by gen_frames.py with SEED:

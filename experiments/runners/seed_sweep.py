@@ -22,7 +22,8 @@ Two passes:
 
 writes OUT/frames/SET-seedN.json, OUT/query/SET-seedN/MODEL.csv (ccd-query's rows),
 OUT/screen.csv (a row a cell, the largest ratio first), OUT/bench/ (ccd-bench's rows and
-output), OUT/reference/ and OUT/summary.md. Pass 1 checks no answer: pass 2 checks those of the
+output), OUT/reference/, OUT/summary.md and OUT/machine.json (machine_info.py: the command,
+commit and machine). Pass 1 checks no answer: pass 2 checks those of the
 cells it times. Exit status 0, a target missed included (it is a result: summary.md); 2 on bad
 arguments or when a tool fails. Standard library only.
 """
@@ -30,6 +31,7 @@ import argparse
 import concurrent.futures
 import csv
 import os
+import shlex
 import statistics
 import subprocess
 import sys
@@ -71,8 +73,8 @@ def parse_seeds(spec):
 
 def cell_summary(rows):
     """The screen's columns of one cell from ccd-query's rows: the frame with the most
-    evaluations against the median frame's, and the same frame's time against the median time
-    (one run of each query: indicative only; pass 2 times the cells that matter)."""
+    evaluations against the median frame's, and that frame's time beside the median time (one
+    run of each query: indicative only; pass 2 times the cells that matter)."""
     evaluations = [int(r["bv_tests"]) + int(r["tri_tests"]) for r in rows]
     times = [float(r["time_us"]) for r in rows]
     worst = max(range(len(rows)), key=lambda k: evaluations[k])
@@ -128,7 +130,10 @@ def query_cell(args, frame_set, seed, frames, model, out_csv):
     if code != 0:
         fail(f"ccd-query failed on {model}, {frames}: {err}")
     with open(out_csv, newline="") as f:
-        row.update(cell_summary(list(csv.DictReader(f))))
+        rows = list(csv.DictReader(f))
+    if not rows:
+        fail(f"{frames}: no frames")
+    row.update(cell_summary(rows))
     return row
 
 
@@ -195,9 +200,12 @@ def summary(args, seeds, models, rows, timed):
         f"# `{args.method}` on {len(args.sets.split())} shoot sets drawn again with {len(seeds)} seeds "
         f"({args.seeds}), {len(models)} models",
         "",
+        "The command, commit and machine: `machine.json` beside this file.",
+        "",
         f"- {len(rows)} cells, {len(rows) - len(ran)} not applicable; {len(over)} whose worst frame takes more "
         f"than {SPIKE_FACTOR} times the median frame's evaluations",
-        f"- timed with ccd-bench --goals: the {len(timed)} cells of the largest ratios, their targets "
+        f"- timed with ccd-bench --goals: the {len(timed)} cell{'' if len(timed) == 1 else 's'} of the largest "
+        f"ratios, their targets "
         f"{results.count('met')} met, {results.count('MISSED')} missed"
         + ("" if results or not timed else f" (the RSS-CA issue sets no target for `{args.method}`)"),
         "",
@@ -227,6 +235,7 @@ def main():
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="ccd-query runs at once (pass 1)")
     ap.add_argument("--out-dir", required=True)
     ap.add_argument("--python", default=sys.executable, help="the interpreter that runs gen_frames.py")
+    ap.add_argument("--command", help="the command recorded in OUT/machine.json (default: this one's)")
     args = ap.parse_args()
     seeds = parse_seeds(args.seeds)
     models = [m for m in args.models.split(",") if m]
@@ -239,6 +248,13 @@ def main():
             fail(f"{os.path.join(args.models_dir, model)}: no such model file")
     start = time.time()
     os.makedirs(args.out_dir, exist_ok=True)
+    # What produced the sweep: command, commit, machine (machine_info.py, as every run records).
+    command = args.command or shlex.join(["seed_sweep.py", *sys.argv[1:]])
+    code, _, err = run([sys.executable, os.path.join(os.path.dirname(os.path.abspath(__file__)), "machine_info.py"),
+                        os.path.join(args.out_dir, "machine.json"), "--build-dir", args.build_dir, "--outputs",
+                        args.out_dir, "--command", command])
+    if code != 0:
+        fail(f"machine_info.py failed: {err}")
     drawn = draw_frames(args, seeds, os.path.join(args.out_dir, "frames"))
     rows = screen(args, drawn, models, args.out_dir, start)
     timed = bench(args, rows, args.out_dir, start)

@@ -2,6 +2,7 @@
 evaluations over the median's, refusals kept as rows, only the cells of the largest ratios
 timed, their targets in the summary; bad arguments refused (pytest; `make test` runs it)."""
 import csv
+import json
 import os
 import subprocess
 import sys
@@ -79,6 +80,8 @@ def test_the_largest_ratio_comes_first_and_alone_is_timed(tmp_path):
     assert "6 cells, 2 not applicable; 1 whose worst frame takes more than 10 times" in summary
     assert "their targets 0 met, 1 missed" in summary and "| shoot-1-seed2 | spiky.obj | 250 / 10 = 25.00 |" in summary
     assert "[6/6]" in done.stderr  # progress: cells done of all
+    machine = json.loads((tmp_path / "OUT" / "machine.json").read_text())
+    assert machine["command"].startswith("seed_sweep.py --build-dir") and "cores" in machine
 
 
 def test_seeds_are_ranges_or_lists_each_once():
