@@ -49,6 +49,20 @@ def seed_set_name(frame_set, seed):
     return f"{frame_set}-seed{seed}"
 
 
+def draw_set(python, gen_frames, frames_dir, frame_set, seed, out_dir):
+    """`frame_set` drawn again with `seed` by gen_frames.py, the options its file records, into
+    OUT_DIR/SET-seedN.json (whole or not at all); returns the path and the options used."""
+    flags = generator_options(os.path.join(frames_dir, frame_set + ".json"))
+    out = os.path.join(out_dir, seed_set_name(frame_set, seed) + ".json")
+    drawn = subprocess.run([python, gen_frames, "--seed", str(seed), *flags], capture_output=True, text=True)
+    if drawn.returncode != 0:
+        fail(f"{gen_frames} failed for {frame_set}, seed {seed}: {drawn.stderr.strip()}")
+    with open(out + ".partial", "w") as f:
+        f.write(drawn.stdout)
+    os.replace(out + ".partial", out)
+    return out, flags
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--gen-frames", required=True, help="the shared gen_frames.py")
@@ -60,15 +74,7 @@ def main():
     args = ap.parse_args()
     os.makedirs(args.out_dir, exist_ok=True)
     for frame_set in args.sets.split():
-        flags = generator_options(os.path.join(args.frames_dir, frame_set + ".json"))
-        out = os.path.join(args.out_dir, seed_set_name(frame_set, args.seed) + ".json")
-        drawn = subprocess.run([args.python, args.gen_frames, "--seed", str(args.seed), *flags],
-                               capture_output=True, text=True)
-        if drawn.returncode != 0:
-            fail(f"{args.gen_frames} failed for {frame_set}: {drawn.stderr.strip()}")
-        with open(out + ".partial", "w") as f:
-            f.write(drawn.stdout)
-        os.replace(out + ".partial", out)
+        out, flags = draw_set(args.python, args.gen_frames, args.frames_dir, frame_set, args.seed, args.out_dir)
         print(f"seed_frames: {out} ({frame_set}'s {'options' if flags else 'default options'}, seed {args.seed})")
 
 

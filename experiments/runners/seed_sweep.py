@@ -37,7 +37,7 @@ import subprocess
 import sys
 import time
 
-from seed_frames import generator_options, seed_set_name
+from seed_frames import draw_set, seed_set_name
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "checks"))
 from check_goals import SPIKE_FACTOR  # noqa: E402
@@ -102,19 +102,8 @@ def run(command):
 def draw_frames(args, seeds, frames_dir):
     """Every set drawn with every seed: [(set name, seed, path)]."""
     os.makedirs(frames_dir, exist_ok=True)
-    drawn = []
-    for frame_set in args.sets.split():
-        flags = generator_options(os.path.join(args.frames_dir, frame_set + ".json"))
-        for seed in seeds:
-            path = os.path.join(frames_dir, seed_set_name(frame_set, seed) + ".json")
-            code, out, err = run([args.python, args.gen_frames, "--seed", str(seed), *flags])
-            if code != 0:
-                fail(f"{args.gen_frames} failed for {frame_set}, seed {seed}: {err}")
-            with open(path + ".partial", "w") as f:
-                f.write(out)
-            os.replace(path + ".partial", path)
-            drawn.append((frame_set, seed, path))
-    return drawn
+    return [(frame_set, seed, draw_set(args.python, args.gen_frames, args.frames_dir, frame_set, seed, frames_dir)[0])
+            for frame_set in args.sets.split() for seed in seeds]
 
 
 def query_cell(args, frame_set, seed, frames, model, out_csv):
@@ -146,12 +135,12 @@ def screen(args, drawn, models, out_dir, start):
     cells = [(fs, seed, path, model) for fs, seed, path in drawn for model in models]
     rows = []
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        futures = {}
+        futures = []
         for fs, seed, path, model in cells:
             query_dir = os.path.join(out_dir, "query", seed_set_name(fs, seed))
             os.makedirs(query_dir, exist_ok=True)
             out_csv = os.path.join(query_dir, os.path.splitext(model)[0] + ".csv")
-            futures[pool.submit(query_cell, args, fs, seed, path, model, out_csv)] = None
+            futures.append(pool.submit(query_cell, args, fs, seed, path, model, out_csv))
         for k, future in enumerate(concurrent.futures.as_completed(futures), 1):
             row = future.result()
             rows.append(row)
