@@ -204,7 +204,9 @@ seed-check: deps build
 # alone; the cells ranked by their worst frame's evaluations over the median frame's (counts:
 # the same on any machine), then the SEED_SWEEP_BENCH cells of the largest ratios timed by
 # ccd-bench --goals against references. Into SEED_SWEEP_DIR, results/ untouched. Thirty seeds
-# of three sets on the eight models: 5 min 35 s on this machine.
+# of three sets on the eight models: 5 min 35 s on this machine. SEED_SWEEP_CHECK=1: every
+# cell's answers checked against references as well (ccd-bench, untimed), most of the time.
+SEED_SWEEP_CHECK ?=
 SEED_SWEEP_SEEDS ?= 200-229
 SEED_SWEEP_METHOD ?= rssca-toc
 SEED_SWEEP_BENCH ?= 10
@@ -215,8 +217,8 @@ seed-sweep: deps build
 	$(PYTHON) experiments/runners/seed_sweep.py --build-dir $(BUILD_DIR) --models-dir $(MODELS_DIR) \
 	  --frames-dir $(FRAMES_DIR) --gen-frames $(SHARED_DIR)/bench/gen_frames.py --sets "$(SEED_SETS)" \
 	  --seeds $(SEED_SWEEP_SEEDS) --models $(MODELS) --method $(SEED_SWEEP_METHOD) --bench $(SEED_SWEEP_BENCH) \
-	  --min-time $(SEED_SWEEP_MIN_TIME) --out-dir $(SEED_SWEEP_DIR) --python $(PYTHON) \
-	  --command "make seed-sweep SEED_SWEEP_SEEDS=$(SEED_SWEEP_SEEDS) SEED_SWEEP_METHOD=$(SEED_SWEEP_METHOD)$(if $(QUICK), QUICK=$(QUICK))"
+	  --min-time $(SEED_SWEEP_MIN_TIME) --out-dir $(SEED_SWEEP_DIR) --python $(PYTHON) $(if $(SEED_SWEEP_CHECK),--check) \
+	  --command "make seed-sweep SEED_SWEEP_SEEDS=$(SEED_SWEEP_SEEDS) SEED_SWEEP_METHOD=$(SEED_SWEEP_METHOD)$(if $(SEED_SWEEP_CHECK), SEED_SWEEP_CHECK=$(SEED_SWEEP_CHECK))$(if $(QUICK), QUICK=$(QUICK))"
 
 # The cells and the goals on frames from distributions the public sets do not cover
 # (ccd/MEASUREMENTS.md, "Other distributions"), each drawn by gen_frames.py with SEED:

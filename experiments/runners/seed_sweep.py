@@ -23,9 +23,13 @@ Two passes:
 writes OUT/frames/SET-seedN.json, OUT/query/SET-seedN/MODEL.csv (ccd-query's rows),
 OUT/screen.csv (a row a cell, the largest ratio first), OUT/bench/ (ccd-bench's rows and
 output), OUT/reference/, OUT/summary.md and OUT/machine.json (machine_info.py: the command,
-commit and machine). Pass 1 checks no answer: pass 2 checks those of the
-cells it times. Exit status 0, a target missed included (it is a result: summary.md); 2 on bad
-arguments or when a tool fails. Standard library only.
+commit and machine). Pass 1 checks no answer unless `--check` is given: then it runs each cell
+with ccd-bench (one untimed pass, `--min_time` of a millisecond) against references computed
+into OUT/reference/ (about 5 to 12 s a cell of 200 frames on this machine, most of the time),
+and the screen and the summary count every answer that is not correct, on every cell; pass 2
+checks those of the cells it times either way. Exit status 0, a target missed or a wrong answer
+included (it is a result: summary.md); 2 on bad arguments or when a tool fails. Standard
+library only.
 """
 import argparse
 import concurrent.futures
@@ -43,9 +47,12 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from check_goals import SPIKE_FACTOR  # noqa: E402
 
 SCREEN_COLUMNS = ("frame_set", "seed", "model", "method", "status", "frames", "median_evaluations",
-                  "worst_evaluations", "worst_frame", "evaluation_ratio", "median_us", "worst_us", "note")
+                  "worst_evaluations", "worst_frame", "evaluation_ratio", "median_us", "worst_us", "not_correct",
+                  "note")
 # ccd-query's exit status when the method does not apply to the model (a reported refusal).
 NOT_APPLICABLE = 3
+# ccd-bench's --min_time under --check: each frame run once, the answers are what is wanted.
+CHECK_MIN_TIME = 0.001
 
 
 def fail(message):
@@ -107,22 +114,36 @@ def draw_frames(args, seeds, frames_dir):
 
 
 def query_cell(args, frame_set, seed, frames, model, out_csv):
-    """Pass 1 on one cell: its screen row."""
+    """Pass 1 on one cell: its screen row (ccd-query's rows; ccd-bench's, with verdicts, under
+    --check)."""
     row = {"frame_set": seed_set_name(frame_set, seed), "seed": seed, "model": model, "method": args.method,
            "status": "ok", "note": ""}
-    command = [os.path.join(args.build_dir, "bin", "ccd-query"), "--method", args.method, "--moving",
-               os.path.join(args.models_dir, model), "--frames", frames, "--csv", out_csv, "--quiet"]
+    if args.check:
+        command = [os.path.join(args.build_dir, "bin", "ccd-bench"), f"--frames={frames}",
+                   f"--models_dir={args.models_dir}", f"--models={model}", f"--methods={args.method}",
+                   f"--reference_dir={os.path.join(args.out_dir, 'reference')}", f"--min_time={CHECK_MIN_TIME}",
+                   f"--out={out_csv}"]
+    else:
+        command = [os.path.join(args.build_dir, "bin", "ccd-query"), "--method", args.method, "--moving",
+                   os.path.join(args.models_dir, model), "--frames", frames, "--csv", out_csv, "--quiet"]
     code, _, err = run(command)
-    if code == NOT_APPLICABLE:
+    if code == NOT_APPLICABLE and not args.check:
         row.update(status="not applicable", note=err.splitlines()[-1] if err else "")
         return row
     if code != 0:
-        fail(f"ccd-query failed on {model}, {frames}: {err}")
+        fail(f"{os.path.basename(command[0])} failed on {model}, {frames}: {err}")
     with open(out_csv, newline="") as f:
         rows = list(csv.DictReader(f))
     if not rows:
         fail(f"{frames}: no frames")
+    if rows[0].get("status") == "not_applicable":  # ccd-bench's one row of a refusal
+        row.update(status="not applicable", note=rows[0]["note"])
+        return row
     row.update(cell_summary(rows))
+    if args.check:
+        wrong = [r for r in rows if r["verdict"] != "correct"]
+        row["not_correct"] = len(wrong)
+        row["note"] = " ".join(f"frame {r['frame']}: {r['verdict']}" for r in wrong)
     return row
 
 
@@ -145,6 +166,7 @@ def screen(args, drawn, models, out_dir, start):
             row = future.result()
             rows.append(row)
             said = (f"worst frame {row['worst_frame']}: {row['evaluation_ratio']:.2f} x the median's evaluations"
+                    + (f", {row['not_correct']} answers not correct" if args.check else "")
                     if row["status"] == "ok" else row["status"])
             print(f"seed_sweep: [{k}/{len(cells)}] {row['frame_set']} {row['model']}: {said} ({elapsed(start)})",
                   file=sys.stderr, flush=True)
@@ -185,6 +207,11 @@ def summary(args, seeds, models, rows, timed):
     ran = [r for r in rows if r["status"] == "ok"]
     over = [r for r in ran if r["evaluation_ratio"] > SPIKE_FACTOR]
     results = [g[3] for _, goals in timed for g in goals]
+    wrong_cells = sum(1 for r in ran if r.get("not_correct"))
+    checked = [] if not args.check else [
+        f"- every answer checked against references: {sum(r['not_correct'] for r in ran)} of "
+        f"{sum(r['frames'] for r in ran):,} not correct, in {wrong_cells} cell{'' if wrong_cells == 1 else 's'}"
+        + "".join(f"\n  - {r['frame_set']} {r['model']}: {r['note']}" for r in ran if r["not_correct"])]
     lines = [
         f"# `{args.method}` on {len(args.sets.split())} shoot sets drawn again with {len(seeds)} seeds "
         f"({args.seeds}), {len(models)} models",
@@ -193,6 +220,7 @@ def summary(args, seeds, models, rows, timed):
         "",
         f"- {len(rows)} cells, {len(rows) - len(ran)} not applicable; {len(over)} whose worst frame takes more "
         f"than {SPIKE_FACTOR} times the median frame's evaluations",
+        *checked,
         f"- timed with ccd-bench --goals: the {len(timed)} cell{'' if len(timed) == 1 else 's'} of the largest "
         f"ratios, their targets "
         f"{results.count('met')} met, {results.count('MISSED')} missed"
@@ -219,6 +247,8 @@ def main():
     ap.add_argument("--models", required=True, help="model files in --models-dir, comma-separated")
     ap.add_argument("--method", default="rssca-toc")
     ap.add_argument("--bench", type=int, default=10, help="cells timed with ccd-bench --goals (0: none)")
+    ap.add_argument("--check", action="store_true",
+                    help="pass 1 by ccd-bench against references: every cell's answers checked")
     ap.add_argument("--rounds", type=int, default=2, help="ccd-bench's --rounds")
     ap.add_argument("--min-time", type=float, default=2.0, help="ccd-bench's --min_time")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="ccd-query runs at once (pass 1)")

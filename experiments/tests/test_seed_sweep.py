@@ -28,10 +28,22 @@ with open(get("--csv"), "w") as f:
     for k, w in enumerate(work):
         f.write(f"{k},{w - 1},1,{w * 0.1}\\n")
 """
-# ccd-bench --goals: a no-spike row missed for spiky.obj, met for any other model.
-BENCH = """import sys
+# ccd-bench --goals: a no-spike row missed for spiky.obj, met for any other model. Without
+# --goals (pass 1 under --check), rows with verdicts as ccd-bench writes them: soup.obj's one
+# row a refusal, spiky.obj's frame 2 missed on seed 2.
+BENCH = """import json, sys
 a = dict(x.split("=", 1) for x in sys.argv[1:] if "=" in x)
 model = a["--models"]
+if "--goals" not in sys.argv:
+    with open(a["--out"], "w") as f:
+        f.write("frame,bv_tests,tri_tests,time_us,status,verdict,note\\n")
+        if model == "soup.obj":
+            sys.exit(f.write("-1,,,,not_applicable,not_applicable,soup.obj is not closed\\n") and 0)
+        seed2 = json.load(open(a["--frames"]))["argv"][1] == "2"
+        for k in range(5):
+            wrong = model == "spiky.obj" and seed2 and k == 2
+            f.write(f"{k},9,1,1.0,ok,{'missed' if wrong else 'correct'},\\n")
+    sys.exit(0)
 result = "MISSED" if model == "spiky.obj" else "met"
 open(a["--out"], "w").write("rows\\n")
 print("| method | target | scenario | frame set | model | measured | goal | result |")
@@ -56,12 +68,12 @@ def tools(tmp_path):
     (tmp_path / "gen.py").write_text(GEN_FRAMES)
 
 
-def sweep(tmp_path, seeds="1-2", models="calm.obj,spiky.obj,soup.obj", bench=1):
+def sweep(tmp_path, seeds="1-2", models="calm.obj,spiky.obj,soup.obj", bench=1, check=False):
     return subprocess.run([sys.executable, os.path.join(RUNNERS, "seed_sweep.py"), "--build-dir", str(tmp_path / "B"),
                            "--models-dir", str(tmp_path / "M"), "--frames-dir", str(tmp_path / "F"), "--gen-frames",
                            str(tmp_path / "gen.py"), "--sets", "shoot-1", "--seeds", seeds, "--models", models,
-                           "--bench", str(bench), "--jobs", "2", "--out-dir", str(tmp_path / "OUT")],
-                          capture_output=True, text=True)
+                           "--bench", str(bench), "--jobs", "2", "--out-dir", str(tmp_path / "OUT")]
+                          + (["--check"] if check else []), capture_output=True, text=True)
 
 
 def test_the_largest_ratio_comes_first_and_alone_is_timed(tmp_path):
@@ -82,6 +94,21 @@ def test_the_largest_ratio_comes_first_and_alone_is_timed(tmp_path):
     assert "[6/6]" in done.stderr  # progress: cells done of all
     machine = json.loads((tmp_path / "OUT" / "machine.json").read_text())
     assert machine["command"].startswith("seed_sweep.py --build-dir") and "cores" in machine
+
+
+def test_check_counts_every_cells_wrong_answers(tmp_path):
+    tools(tmp_path)
+    done = sweep(tmp_path, bench=0, check=True)
+    assert done.returncode == 0, done.stderr
+    screen = {(r["frame_set"], r["model"]): r for r in csv.DictReader(open(tmp_path / "OUT" / "screen.csv"))}
+    assert screen[("shoot-1-seed2", "spiky.obj")]["not_correct"] == "1"
+    assert screen[("shoot-1-seed2", "spiky.obj")]["note"] == "frame 2: missed"
+    assert screen[("shoot-1-seed1", "spiky.obj")]["not_correct"] == "0"
+    assert screen[("shoot-1-seed1", "soup.obj")]["status"] == "not applicable"
+    assert "not closed" in screen[("shoot-1-seed1", "soup.obj")]["note"]
+    summary = (tmp_path / "OUT" / "summary.md").read_text()
+    assert "every answer checked against references: 1 of 20 not correct, in 1 cell" in summary
+    assert "shoot-1-seed2 spiky.obj: frame 2: missed" in summary
 
 
 def test_seeds_are_ranges_or_lists_each_once():
