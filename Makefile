@@ -207,6 +207,7 @@ seed-check: deps build
 # of three sets on the eight models: 5 min 35 s on this machine. SEED_SWEEP_CHECK=1: every
 # cell's answers checked against references as well (ccd-bench, untimed), most of the time.
 SEED_SWEEP_CHECK ?=
+SEED_SWEEP_REFERENCE_DIR ?= $(SEED_SWEEP_DIR)/reference
 SEED_SWEEP_SEEDS ?= 200-229
 SEED_SWEEP_METHOD ?= rssca-toc
 SEED_SWEEP_BENCH ?= 10
@@ -218,6 +219,7 @@ seed-sweep: deps build
 	  --frames-dir $(FRAMES_DIR) --gen-frames $(SHARED_DIR)/bench/gen_frames.py --sets "$(SEED_SETS)" \
 	  --seeds $(SEED_SWEEP_SEEDS) --models $(MODELS) --method $(SEED_SWEEP_METHOD) --bench $(SEED_SWEEP_BENCH) \
 	  --min-time $(SEED_SWEEP_MIN_TIME) --out-dir $(SEED_SWEEP_DIR) --python $(PYTHON) $(if $(SEED_SWEEP_CHECK),--check) \
+	  --reference-dir $(SEED_SWEEP_REFERENCE_DIR) \
 	  --command "make seed-sweep SEED_SWEEP_SEEDS=$(SEED_SWEEP_SEEDS) SEED_SWEEP_METHOD=$(SEED_SWEEP_METHOD)$(if $(SEED_SWEEP_CHECK), SEED_SWEEP_CHECK=$(SEED_SWEEP_CHECK))$(if $(QUICK), QUICK=$(QUICK))"
 
 # The cells and the goals on frames from distributions the public sets do not cover

@@ -22,8 +22,8 @@ Two passes:
 
 writes OUT/frames/SET-seedN.json, OUT/query/SET-seedN/MODEL.csv (ccd-query's rows),
 OUT/screen.csv (a row a cell, the largest ratio first), OUT/bench/ (ccd-bench's rows and
-output), OUT/reference/, OUT/summary.md and OUT/machine.json (machine_info.py: the command,
-commit and machine). Pass 1 checks no answer unless `--check` is given: then it runs each cell
+output), OUT/reference/ (or --reference-dir), OUT/summary.md and OUT/machine.json
+(machine_info.py: the command, commit and machine). Pass 1 checks no answer unless `--check` is given: then it runs each cell
 with ccd-bench (one untimed pass, `--min_time` of a millisecond) against references computed
 into OUT/reference/ (about 5 to 12 s a cell of 200 frames on this machine, most of the time),
 and the screen and the summary count every answer that is not correct, on every cell; pass 2
@@ -121,7 +121,7 @@ def query_cell(args, frame_set, seed, frames, model, out_csv):
     if args.check:
         command = [os.path.join(args.build_dir, "bin", "ccd-bench"), f"--frames={frames}",
                    f"--models_dir={args.models_dir}", f"--models={model}", f"--methods={args.method}",
-                   f"--reference_dir={os.path.join(args.out_dir, 'reference')}", f"--min_time={CHECK_MIN_TIME}",
+                   f"--reference_dir={args.reference_dir}", f"--min_time={CHECK_MIN_TIME}",
                    f"--out={out_csv}"]
     else:
         command = [os.path.join(args.build_dir, "bin", "ccd-query"), "--method", args.method, "--moving",
@@ -190,7 +190,7 @@ def bench(args, rows, out_dir, start):
         command = [os.path.join(args.build_dir, "bin", "ccd-bench"),
                    f"--frames={os.path.join(out_dir, 'frames', row['frame_set'] + '.json')}",
                    f"--models_dir={args.models_dir}", f"--models={row['model']}", f"--methods={args.method}",
-                   f"--reference_dir={os.path.join(out_dir, 'reference')}", f"--rounds={args.rounds}",
+                   f"--reference_dir={args.reference_dir}", f"--rounds={args.rounds}",
                    f"--min_time={args.min_time}", "--goals", f"--out={os.path.join(bench_dir, name + '.csv')}"]
         print(f"seed_sweep: timing [{k}/{len(chosen)}] {row['frame_set']} {row['model']} ({elapsed(start)})",
               file=sys.stderr, flush=True)
@@ -253,10 +253,13 @@ def main():
     ap.add_argument("--min-time", type=float, default=2.0, help="ccd-bench's --min_time")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="ccd-query runs at once (pass 1)")
     ap.add_argument("--out-dir", required=True)
+    ap.add_argument("--reference-dir", help="the references, read or computed into (default OUT/reference): "
+                    "another method's sweep of the same seeds, sets and models can share them")
     ap.add_argument("--python", default=sys.executable, help="the interpreter that runs gen_frames.py")
     ap.add_argument("--command", help="the command recorded in OUT/machine.json (default: this one's)")
     args = ap.parse_args()
     seeds = parse_seeds(args.seeds)
+    args.reference_dir = args.reference_dir or os.path.join(args.out_dir, "reference")
     models = [m for m in args.models.split(",") if m]
     if not seeds or not models or not args.sets.split():
         fail("no seeds, models or sets to run")

@@ -31,10 +31,11 @@ with open(get("--csv"), "w") as f:
 # ccd-bench --goals: a no-spike row missed for spiky.obj, met for any other model. Without
 # --goals (pass 1 under --check), rows with verdicts as ccd-bench writes them: soup.obj's one
 # row a refusal, spiky.obj's frame 2 missed on seed 2.
-BENCH = """import json, sys
+BENCH = """import json, os, sys
 a = dict(x.split("=", 1) for x in sys.argv[1:] if "=" in x)
 model = a["--models"]
 if "--goals" not in sys.argv:
+    os.makedirs(a["--reference_dir"], exist_ok=True)
     with open(a["--out"], "w") as f:
         f.write("frame,bv_tests,tri_tests,time_us,status,verdict,note\\n")
         if model == "soup.obj":
@@ -68,12 +69,12 @@ def tools(tmp_path):
     (tmp_path / "gen.py").write_text(GEN_FRAMES)
 
 
-def sweep(tmp_path, seeds="1-2", models="calm.obj,spiky.obj,soup.obj", bench=1, check=False):
+def sweep(tmp_path, seeds="1-2", models="calm.obj,spiky.obj,soup.obj", bench=1, check=False, extra=()):
     return subprocess.run([sys.executable, os.path.join(RUNNERS, "seed_sweep.py"), "--build-dir", str(tmp_path / "B"),
                            "--models-dir", str(tmp_path / "M"), "--frames-dir", str(tmp_path / "F"), "--gen-frames",
                            str(tmp_path / "gen.py"), "--sets", "shoot-1", "--seeds", seeds, "--models", models,
                            "--bench", str(bench), "--jobs", "2", "--out-dir", str(tmp_path / "OUT")]
-                          + (["--check"] if check else []), capture_output=True, text=True)
+                          + (["--check"] if check else []) + list(extra), capture_output=True, text=True)
 
 
 def test_the_largest_ratio_comes_first_and_alone_is_timed(tmp_path):
@@ -109,6 +110,14 @@ def test_check_counts_every_cells_wrong_answers(tmp_path):
     summary = (tmp_path / "OUT" / "summary.md").read_text()
     assert "every answer checked against references: 1 of 20 not correct, in 1 cell" in summary
     assert "shoot-1-seed2 spiky.obj: frame 2: missed" in summary
+    assert os.path.isdir(tmp_path / "OUT" / "reference")
+
+
+def test_references_can_be_shared_with_another_sweep(tmp_path):
+    tools(tmp_path)
+    done = sweep(tmp_path, bench=0, check=True, extra=["--reference-dir", str(tmp_path / "SHARED")])
+    assert done.returncode == 0, done.stderr
+    assert os.path.isdir(tmp_path / "SHARED") and not os.path.exists(tmp_path / "OUT" / "reference")
 
 
 def test_seeds_are_ranges_or_lists_each_once():
