@@ -26,6 +26,7 @@ RssCaTocOptions rssca_toc_options(const MethodSettings& settings) {
     else if (key == "plane_bound") o.plane_bound = setting_switch(m, key, value);
     else if (key == "leaf_vertices") o.leaf_vertices = setting_switch(m, key, value);
     else if (key == "hull_bound") o.hull_bound = setting_switch(m, key, value);
+    else if (key == "hull_descent") o.hull_descent = setting_switch(m, key, value);
     else if (key == "hull_vertices") o.hull_vertices = static_cast<int>(setting_number(m, key, value, 4.0, 1e6));
     else if (key == "split_by_reach") o.split_by_reach = setting_switch(m, key, value);
     else if (key == "breadth_ratio") o.breadth_ratio = setting_number(m, key, value, 0.0, 1e9);

@@ -53,7 +53,9 @@ class TocSearch {
       pose_ = poses_.at(now_);
       origin_line_.length = pose_.translation.norm();  // the fixed model's origin is its frame's
       origin_line_.direction = origin_line_.length > 0.0 ? Vec3(-pose_.translation / origin_line_.length) : Vec3::Zero();
-      search_supports(next.a == 0 && next.b == 0);
+      const bool from_root = next.a == 0 && next.b == 0;
+      search_supports(from_root);
+      hulls_in_descent_ = hulls_a_ != nullptr && options_.hull_descent && !from_root;
       // Every pair below `next` is looked at now, at next.time: the earliest of all. Depth
       // first, the nearer child first, so a contact below is reached early.
       stack_.clear();
@@ -228,11 +230,16 @@ class TocSearch {
   Evaluated taken_pair(std::int32_t ia, std::int32_t ib) {
     const std::int32_t pa = place_a(ia), pb = place_b(ib);
     Evaluated e = node_pair(ia, pa, ib, pb);
-    if (hulls_a_ != nullptr && !(ia == 0 && ib == 0) && !(e.bound.distance > e.split_distance))
-      keep_wider(hull_bound(ia, placed_[static_cast<std::size_t>(pa)], ib, placed_[static_cast<std::size_t>(pb)], e.bound,
-                            e.split_distance),
-                 &e.bound);
+    if (hulls_a_ != nullptr && !(ia == 0 && ib == 0)) tighten_by_hulls(e);
     return e;
+  }
+
+  // The hull bound on a node pair the cheap bounds would split (hull_bound below).
+  void tighten_by_hulls(Evaluated& e) {
+    if (e.bound.distance > e.split_distance) return;
+    keep_wider(hull_bound(e.a, placed_[static_cast<std::size_t>(e.placed_a)], e.b,
+                          placed_[static_cast<std::size_t>(e.placed_b)], e.bound, e.split_distance),
+               &e.bound);
   }
 
   // GJK on the two nodes' hulls (node_hulls.h), from the cheap slab's normal, only until it
@@ -317,8 +324,12 @@ class TocSearch {
     const bool split_a = !na.is_leaf() && (nb.is_leaf() || broader_or(prefer_a, na, nb));
     const std::int32_t c = split_a ? na.first() : nb.first();
     const std::int32_t p0 = split_a ? place_a(c) : place_b(c), p1 = split_a ? place_a(c + 1) : place_b(c + 1);
-    const Evaluated first = split_a ? node_pair(c, p0, ib, placed_b) : node_pair(ia, placed_a, c, p0);
-    const Evaluated second = split_a ? node_pair(c + 1, p1, ib, placed_b) : node_pair(ia, placed_a, c + 1, p1);
+    Evaluated first = split_a ? node_pair(c, p0, ib, placed_b) : node_pair(ia, placed_a, c, p0);
+    Evaluated second = split_a ? node_pair(c + 1, p1, ib, placed_b) : node_pair(ia, placed_a, c + 1, p1);
+    if (hulls_in_descent_) {  // below a pair taken again, as on it (RssCaTocOptions::hull_descent)
+      tighten_by_hulls(first);
+      tighten_by_hulls(second);
+    }
     const bool second_farther = first.bound.distance < second.bound.distance;
     look_at(second_farther ? second : first);
     look_at(second_farther ? first : second);
@@ -379,6 +390,7 @@ class TocSearch {
   CcdResult& result_;
   double now_ = 0.0;
   double restarted_at_ = -1.0;
+  bool hulls_in_descent_ = false;  // the hull bound on the pairs split at this time too
   Pose pose_;
   OriginLine origin_line_{Vec3::Zero(), 0.0};  // at pose_
 };

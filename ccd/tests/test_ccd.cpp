@@ -463,6 +463,8 @@ std::vector<MethodUnderTest> technique_variants() {
   t = {};
   t.hull_vertices = 8;  // hulls on nodes of 5 triangles and more: the bound tried all over the small meshes
   v.push_back(rssca_toc_with("toc_hull_vertices_8", t));
+  t.hull_descent = false;
+  v.push_back(rssca_toc_with("toc_hull_vertices_8_no_descent", t));
   t = {};
   t.long_axes = false;
   v.push_back(rssca_toc_with("toc_no_long_axes", t));
@@ -864,6 +866,7 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
                                                     {"plane_bound", "off"},
                                                     {"leaf_vertices", "off"},
                                                     {"hull_bound", "off"},
+                                                    {"hull_descent", "off"},
                                                     {"hull_vertices", "64"},
                                                     {"split_by_reach", "off"},
                                                     {"breadth_ratio", "2.5"},
@@ -886,6 +889,7 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
   EXPECT_FALSE(o.plane_bound);
   EXPECT_FALSE(o.leaf_vertices);
   EXPECT_FALSE(o.hull_bound);
+  EXPECT_FALSE(o.hull_descent);
   EXPECT_EQ(o.hull_vertices, 64);
   EXPECT_FALSE(o.split_by_reach);
   EXPECT_EQ(o.breadth_ratio, 2.5);
@@ -923,6 +927,16 @@ TEST(RssCaTocInterface, HullBoundIsCorrectAndUsed) {
   int differ = 0;
   for (const CcdQuery& q : queries) differ += a.query(q).stats.bv_tests != b.query(q).stats.bv_tests;
   EXPECT_GT(differ, 0) << "the hull bound never changed a query's work";
+  // In the descent below a pair taken again as well, or only on that pair: both correct, and
+  // the descent's tests change some query's work.
+  RssCaTocOptions taken_only = with_hulls;
+  taken_only.hull_descent = false;
+  const Tally u = run_and_check(rssca_toc_with("toc_hull_vertices_8_no_descent", taken_only), moving, fixed, queries);
+  log_tally("torus against sphere, hull_vertices 8, hull_descent off", u);
+  ccd::RssCaToc c(moving, fixed, taken_only);
+  differ = 0;
+  for (const CcdQuery& q : queries) differ += a.query(q).stats.bv_tests != c.query(q).stats.bv_tests;
+  EXPECT_GT(differ, 0) << "the hull bound in the descent never changed a query's work";
 }
 
 // A setting of RSS-CA-ToC against another on `queries` of `mesh` against itself, each named

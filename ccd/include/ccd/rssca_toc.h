@@ -47,6 +47,11 @@ struct RssCaTocOptions {
   // have a hull kept with the hierarchy (node_hulls.h): GJK on the two hulls, until it
   // decides the split (ccd/README.md, "The hull bound").
   bool hull_bound = true;
+  // With hull_bound: also on the pairs split below such a pair at its time, each child pair
+  // the cheap bounds would split (not below the root pair: there the volumes split the pairs
+  // that are close). A long pass's pairs are large curved nodes whose volumes overlap where
+  // the surfaces come close (MEASUREMENTS.md, "Convex hulls").
+  bool hull_descent = true;
   int hull_vertices = 128;  // the most vertices of a hull kept for GJK's scans (NodeHulls)
   bool split_by_reach = true;  // split the node reaching farther along the bound's axis; off: the larger (PQP)
   // With split_by_reach: a node more than breadth_ratio times as broad as the other
@@ -94,7 +99,7 @@ struct RssCaTocOptions {
 };
 
 // Reads "key=value" settings (stage1, directional, center_bound, long_axes, origin_line,
-// origin_support, exact_rss, plane_bound, leaf_vertices, hull_bound, hull_vertices, split_by_reach,
+// origin_support, exact_rss, plane_bound, leaf_vertices, hull_bound, hull_descent, hull_vertices, split_by_reach,
 // breadth_ratio, step_aging, split_ratio, split_by_breadth, contact_margin, max_evaluations,
 // memory_budget, memory_floor, leaf_size, hierarchy_split);
 // throws std::invalid_argument naming an unknown key or a bad value.
