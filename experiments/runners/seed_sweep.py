@@ -23,13 +23,13 @@ Two passes:
 writes OUT/frames/SET-seedN.json, OUT/query/SET-seedN/MODEL.csv (ccd-query's rows),
 OUT/screen.csv (a row a cell, the largest ratio first), OUT/bench/ (ccd-bench's rows and
 output), OUT/reference/ (or --reference-dir), OUT/summary.md and OUT/machine.json
-(machine_info.py: the command, commit and machine). Pass 1 checks no answer unless `--check` is given: then it runs each cell
-with ccd-bench (one untimed pass, `--min_time` of a millisecond) against references computed
-into OUT/reference/ (about 5 to 12 s a cell of 200 frames on this machine, most of the time),
-and the screen and the summary count every answer that is not correct, on every cell; pass 2
-checks those of the cells it times either way. Exit status 0, a target missed or a wrong answer
-included (it is a result: summary.md); 2 on bad arguments or when a tool fails. Standard
-library only.
+(machine_info.py: the command, commit and machine). Pass 1 checks no answer unless `--check`
+is given: then it runs each cell with ccd-bench (one untimed pass, `--min_time` of a
+millisecond) against references computed into the reference folder (about 5 to 12 s a cell of
+200 frames on this machine, most of the time), and the screen and the summary count every
+answer that is not correct, on every cell; pass 2 checks those of the cells it times either
+way. Exit status 0, a target missed or a wrong answer included (it is a result: summary.md); 2
+on bad arguments or when a tool fails. Standard library only.
 """
 import argparse
 import concurrent.futures
@@ -113,16 +113,19 @@ def draw_frames(args, seeds, frames_dir):
             for frame_set in args.sets.split() for seed in seeds]
 
 
+def bench_command(args, frames, model, *options):
+    """ccd-bench on one cell of the sweep's method, against the sweep's references."""
+    return [os.path.join(args.build_dir, "bin", "ccd-bench"), f"--frames={frames}", f"--models_dir={args.models_dir}",
+            f"--models={model}", f"--methods={args.method}", f"--reference_dir={args.reference_dir}", *options]
+
+
 def query_cell(args, frame_set, seed, frames, model, out_csv):
     """Pass 1 on one cell: its screen row (ccd-query's rows; ccd-bench's, with verdicts, under
     --check)."""
     row = {"frame_set": seed_set_name(frame_set, seed), "seed": seed, "model": model, "method": args.method,
            "status": "ok", "note": ""}
     if args.check:
-        command = [os.path.join(args.build_dir, "bin", "ccd-bench"), f"--frames={frames}",
-                   f"--models_dir={args.models_dir}", f"--models={model}", f"--methods={args.method}",
-                   f"--reference_dir={args.reference_dir}", f"--min_time={CHECK_MIN_TIME}",
-                   f"--out={out_csv}"]
+        command = bench_command(args, frames, model, f"--min_time={CHECK_MIN_TIME}", f"--out={out_csv}")
     else:
         command = [os.path.join(args.build_dir, "bin", "ccd-query"), "--method", args.method, "--moving",
                    os.path.join(args.models_dir, model), "--frames", frames, "--csv", out_csv, "--quiet"]
@@ -187,11 +190,9 @@ def bench(args, rows, out_dir, start):
     timed = []
     for k, row in enumerate(chosen, 1):
         name = f"{row['frame_set']}-{os.path.splitext(row['model'])[0]}"
-        command = [os.path.join(args.build_dir, "bin", "ccd-bench"),
-                   f"--frames={os.path.join(out_dir, 'frames', row['frame_set'] + '.json')}",
-                   f"--models_dir={args.models_dir}", f"--models={row['model']}", f"--methods={args.method}",
-                   f"--reference_dir={args.reference_dir}", f"--rounds={args.rounds}",
-                   f"--min_time={args.min_time}", "--goals", f"--out={os.path.join(bench_dir, name + '.csv')}"]
+        command = bench_command(args, os.path.join(out_dir, "frames", row["frame_set"] + ".json"), row["model"],
+                                f"--rounds={args.rounds}", f"--min_time={args.min_time}", "--goals",
+                                f"--out={os.path.join(bench_dir, name + '.csv')}")
         print(f"seed_sweep: timing [{k}/{len(chosen)}] {row['frame_set']} {row['model']} ({elapsed(start)})",
               file=sys.stderr, flush=True)
         code, out, err = run(command)
