@@ -220,7 +220,10 @@ seed-sweep: deps build
 	  --seeds $(SEED_SWEEP_SEEDS) --models $(MODELS) --method $(SEED_SWEEP_METHOD) --bench $(SEED_SWEEP_BENCH) \
 	  --min-time $(SEED_SWEEP_MIN_TIME) --out-dir $(SEED_SWEEP_DIR) --python $(PYTHON) $(if $(SEED_SWEEP_CHECK),--check) \
 	  --reference-dir $(SEED_SWEEP_REFERENCE_DIR) \
-	  --command "make seed-sweep SEED_SWEEP_SEEDS=$(SEED_SWEEP_SEEDS) SEED_SWEEP_METHOD=$(SEED_SWEEP_METHOD)$(if $(SEED_SWEEP_CHECK), SEED_SWEEP_CHECK=$(SEED_SWEEP_CHECK))$(if $(QUICK), QUICK=$(QUICK))"
+	  --command "make seed-sweep SEED_SWEEP_SEEDS=$(SEED_SWEEP_SEEDS) SEED_SWEEP_METHOD=$(SEED_SWEEP_METHOD)$(if $(SEED_SWEEP_GIVEN), $(SEED_SWEEP_GIVEN))$(if $(QUICK), QUICK=$(QUICK))"
+# The sweep's other variables given on the command line, recorded in its command.
+SEED_SWEEP_GIVEN = $(strip $(foreach v,SEED_SWEEP_CHECK SEED_SWEEP_BENCH SEED_SWEEP_MIN_TIME SEED_SWEEP_DIR \
+  SEED_SWEEP_REFERENCE_DIR,$(if $(filter command line,$(origin $(v))),$(v)=$($(v)))))
 
 # The cells and the goals on frames from distributions the public sets do not cover
 # (ccd/MEASUREMENTS.md, "Other distributions"), each drawn by gen_frames.py with SEED:
