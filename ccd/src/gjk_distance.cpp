@@ -166,11 +166,21 @@ GjkResult gjk_distance(const ConvexVertices& a, const Mat3& rotation, const Vec3
     s.w[k] = point(warm.a[k], warm.b[k]);
   }
   s.size = warm.size;
-  if (s.size == 0) add_support(s, -guess);
-
   GjkResult r{0.0, guess.normalized(), 0};
   bool have_normal = false;
-  for (;;) {
+  bool decided = false;
+  if (s.size == 0) {
+    add_support(s, -guess);
+    // The first support pairs A's farthest point along the guess with B's nearest, so the
+    // hulls are -n.w0 apart along n = guess / |guess|: a slab before any iteration.
+    const double lower = -r.normal.dot(s.w[0]);
+    if (lower > 0.0) {
+      r.lower_bound = lower;
+      have_normal = true;
+      decided = decided_at >= 0.0 && lower > decided_at;
+    }
+  }
+  while (!decided) {
     const Vec3 v = closest_to_origin(s);
     const double vv = v.squaredNorm();
     if (s.size == 4 || !(vv > 0.0)) break;  // the hulls overlap (or touch): bound 0
@@ -186,7 +196,7 @@ GjkResult gjk_distance(const ConvexVertices& a, const Mat3& rotation, const Vec3
     }
     bool repeated = false;
     for (int k = 0; k + 1 < s.size; ++k) repeated |= s.a[k] == s.a[s.size - 1] && s.b[k] == s.b[s.size - 1];
-    const bool decided = decided_at >= 0.0 && (r.lower_bound > decided_at || vnorm <= decided_at);
+    decided = decided_at >= 0.0 && (r.lower_bound > decided_at || vnorm <= decided_at);
     if (repeated || decided || vnorm - r.lower_bound <= tolerance + 1e-3 * vnorm || r.iterations >= kMaxIterations) {
       --s.size;  // the new point adds nothing to keep
       break;

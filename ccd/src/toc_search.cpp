@@ -242,19 +242,26 @@ class TocSearch {
                &e.bound);
   }
 
-  // GJK on the two nodes' hulls (node_hulls.h), from the cheap slab's normal, only until it
-  // decides on which side of the split distance the pair lies. Its lower bound and normal
-  // are a slab between the two hulls, which hold the nodes' triangles.
+  // GJK on the two nodes' hulls (node_hulls.h), only until it decides on which side of the
+  // split distance the pair lies. Its lower bound and normal are a slab between the two
+  // hulls, which hold the nodes' triangles. It starts from the cheap slab's normal, where
+  // the volumes are apart; where they overlap, from the last hull slab's normal found at
+  // this query (nearby pairs of one contact region share their separating direction), else
+  // from the line between the centres. Any first direction gives a valid bound.
   SlabBound hull_bound(std::int32_t ia, const PlacedNode& na, std::int32_t ib, const PlacedNode& nb,
                        const SlabBound& cheap, double split_distance) {
     const SlabBound none{-kNever, Vec3::Zero()};
     if (!hulls_a_->has_hull(ia) || !hulls_b_->has_hull(ib)) return none;
     ++result_.stats.bv_tests;
     GjkSimplex cold;
-    const Vec3 guess = cheap.distance > 0.0 ? cheap.normal : Vec3(nb.center() - na.center());
+    const Vec3 guess = cheap.distance > 0.0          ? cheap.normal
+                       : last_hull_normal_.isZero() ? Vec3(nb.center() - na.center())
+                                                     : last_hull_normal_;
     const GjkResult g = gjk_distance(hulls_a_->hull(ia), pose_.rotation, pose_.translation, hulls_b_->hull(ib), cold,
                                      guess, kHullTolerance * split_distance, split_distance);
-    return g.lower_bound > 0.0 ? SlabBound{g.lower_bound, g.normal} : none;
+    if (!(g.lower_bound > 0.0)) return none;
+    last_hull_normal_ = g.normal;
+    return {g.lower_bound, g.normal};
   }
   // GJK's own stopping gap, a fraction of the split distance: the decision usually comes first.
   static constexpr double kHullTolerance = 0.25;
@@ -391,6 +398,7 @@ class TocSearch {
   double now_ = 0.0;
   double restarted_at_ = -1.0;
   bool hulls_in_descent_ = false;  // the hull bound on the pairs split at this time too
+  Vec3 last_hull_normal_ = Vec3::Zero();  // hull_bound's first direction where the volumes overlap
   Pose pose_;
   OriginLine origin_line_{Vec3::Zero(), 0.0};  // at pose_
 };

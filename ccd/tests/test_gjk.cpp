@@ -156,6 +156,40 @@ TEST(Gjk, StopsWhenTheBoundsDecideAgainstAValueOverIndexedSets) {
   EXPECT_LT(decided_iterations, full_iterations);
 }
 
+TEST(Gjk, TheGuessSlabDecidesBeforeAnyIteration) {
+  // A guess along which the hulls are already more than the value apart decides without an
+  // iteration, with the gap along the guess as its bound; any other guess still gives a
+  // valid bound. The gap is found here by scanning every vertex.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> offset(2.0, 6.0), fraction(0.05, 1.0);
+  std::normal_distribution<double> g;
+  int decided_by_guess = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Cloud a = random_cloud(rng), b = random_cloud(rng);
+    const ccd::Pose pose = random_pose(rng, offset(rng));
+    const ccd::ConvexVertices va{a.vertices.data(), static_cast<std::int32_t>(a.vertices.size())};
+    const ccd::ConvexVertices vb{b.vertices.data(), static_cast<std::int32_t>(b.vertices.size())};
+    // Half the trials guess the line between the centres, half a random direction.
+    const Vec3 guess = trial % 2 == 0 ? Vec3(pose.translation) : Vec3(g(rng), g(rng), g(rng));
+    const Vec3 n = guess.normalized();
+    double max_a = -INFINITY, min_b = INFINITY;
+    for (const Vec3& v : a.vertices) max_a = std::max(max_a, pose.apply(v).dot(n));
+    for (const Vec3& v : b.vertices) min_b = std::min(min_b, v.dot(n));
+    const double gap = min_b - max_a;
+    const double value = fraction(rng) * std::max(gap, 0.1);
+    ccd::GjkSimplex s;
+    const ccd::GjkResult r = ccd::gjk_distance(va, pose.rotation, pose.translation, vb, s, guess, 0.25 * value, value);
+    expect_valid(r, a, pose, b, INFINITY);
+    if (gap > value) {
+      ++decided_by_guess;
+      EXPECT_EQ(r.iterations, 0);
+      EXPECT_NEAR(r.lower_bound, gap, 1e-12);
+      EXPECT_NEAR(r.normal.dot(n), 1.0, 1e-12);
+    }
+  }
+  EXPECT_GT(decided_by_guess, 50);
+}
+
 TEST(Gjk, FlatAndTinySetsKeepEveryDistinctPoint) {
   const std::vector<Vec3> square{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 0}, {1, 0, 0}};
   const ccd::ConvexHull flat = ccd::convex_hull(square);
