@@ -27,6 +27,7 @@ RssCaTocOptions rssca_toc_options(const MethodSettings& settings) {
     else if (key == "leaf_vertices") o.leaf_vertices = setting_switch(m, key, value);
     else if (key == "hull_bound") o.hull_bound = setting_switch(m, key, value);
     else if (key == "hull_descent") o.hull_descent = setting_switch(m, key, value);
+    else if (key == "hull_corners") o.hull_corners = setting_switch(m, key, value);
     else if (key == "hull_vertices") o.hull_vertices = static_cast<int>(setting_number(m, key, value, 4.0, 1e6));
     else if (key == "split_by_reach") o.split_by_reach = setting_switch(m, key, value);
     else if (key == "breadth_ratio") o.breadth_ratio = setting_number(m, key, value, 0.0, 1e9);
@@ -64,6 +65,7 @@ RssCaToc::RssCaToc(const Mesh& moving, const Mesh& fixed, const RssCaTocOptions&
   // The root pair's two nodes and two more for each split on the depth-first path below
   // it, one level of one tree each: reserved once, as it never holds more.
   placed_.reserve(2 + 2 * static_cast<std::size_t>(moving_->depth() + fixed_->depth()));
+  if (options.hull_bound && options.hull_corners) corners_.reserve(static_cast<std::size_t>(options.hull_vertices / 2));
 }
 
 RssCaToc::~RssCaToc() = default;
@@ -71,7 +73,7 @@ RssCaToc::~RssCaToc() = default;
 std::size_t RssCaToc::memory_bytes() const {
   return moving_->memory_bytes() + (moving_hulls_ ? moving_hulls_->memory_bytes() : 0) +
          queue_.capacity() * sizeof(TimedPair) + stack_.capacity() * sizeof(EvaluatedPair) +
-         placed_.capacity() * sizeof(PlacedNode) +
+         placed_.capacity() * sizeof(PlacedNode) + corners_.capacity() * sizeof(std::int32_t) +
          supports_[0].memory_bytes() + supports_[1].memory_bytes() +
          (start_front_.capacity() + unused_front_.capacity()) * sizeof(FrontNode);
 }

@@ -33,11 +33,11 @@ class TocSearch {
   TocSearch(const RssBvh& moving, const RssBvh& fixed, const RssCaTocOptions& options, const LinearMotion& motion,
             double threshold, std::vector<TimedPair>& queue, std::size_t max_waiting, std::vector<Evaluated>& stack,
             std::vector<PlacedNode>& placed, std::vector<OriginSupport>& supports, const NodeHulls* moving_hulls,
-            const NodeHulls* fixed_hulls, CcdResult& result)
+            const NodeHulls* fixed_hulls, std::vector<std::int32_t>& corners, CcdResult& result)
       : a_(moving), b_(fixed), hulls_a_(moving_hulls), hulls_b_(fixed_hulls), options_(options), poses_(motion),
         velocity_{motion.linear_velocity(), motion.angular_velocity()}, threshold_(threshold),
         clearance_(options.contact_margin * threshold), queue_(queue), max_waiting_(max_waiting), stack_(stack),
-        placed_(placed), supports_(supports), result_(result) {}
+        placed_(placed), supports_(supports), corners_(corners), result_(result) {}
 
   // The earliest time at which a triangle pair is within the threshold, every pair having
   // kept the clearance before it; false when there is none in [0, 1] (or the search gave up).
@@ -242,27 +242,52 @@ class TocSearch {
                &e.bound);
   }
 
-  // GJK on the two nodes' hulls (node_hulls.h), only until it decides on which side of the
-  // split distance the pair lies. Its lower bound and normal are a slab between the two
-  // hulls, which hold the nodes' triangles. It starts from the cheap slab's normal, where
-  // the volumes are apart; where they overlap, from the last hull slab's normal found at
-  // this query (nearby pairs of one contact region share their separating direction), else
-  // from the line between the centres. Any first direction gives a valid bound.
+  // GJK on the two nodes' hulls (node_hulls.h), or on one node's hull and the other's
+  // corners (hull_corners), only until it decides on which side of the split distance the
+  // pair lies. Its lower bound and normal are a slab between the two sets, whose hulls hold
+  // the nodes' triangles. It starts from the cheap slab's normal, where the volumes are
+  // apart; where they overlap, from the last hull slab's normal found at this query (nearby
+  // pairs of one contact region share their separating direction), else from the line
+  // between the centres. Any first direction gives a valid bound.
   SlabBound hull_bound(std::int32_t ia, const PlacedNode& na, std::int32_t ib, const PlacedNode& nb,
                        const SlabBound& cheap, double split_distance) {
     const SlabBound none{-kNever, Vec3::Zero()};
-    if (!hulls_a_->has_hull(ia) || !hulls_b_->has_hull(ib)) return none;
+    const bool hull_a = hulls_a_->has_hull(ia), hull_b = hulls_b_->has_hull(ib);
+    ConvexVertices set_a{}, set_b{};
+    if (hull_a && hull_b) {
+      set_a = hulls_a_->hull(ia);
+      set_b = hulls_b_->hull(ib);
+    } else if (hull_b && options_.hull_corners && node_corners(a_, ia, &set_a)) {
+      set_b = hulls_b_->hull(ib);
+    } else if (hull_a && options_.hull_corners && node_corners(b_, ib, &set_b)) {
+      set_a = hulls_a_->hull(ia);
+    } else {
+      return none;
+    }
     ++result_.stats.bv_tests;
     GjkSimplex cold;
     const Vec3 guess = cheap.distance > 0.0          ? cheap.normal
                        : last_hull_normal_.isZero() ? Vec3(nb.center() - na.center())
                                                      : last_hull_normal_;
-    const GjkResult g = gjk_distance(hulls_a_->hull(ia), pose_.rotation, pose_.translation, hulls_b_->hull(ib), cold,
-                                     guess, kHullTolerance * split_distance, split_distance);
+    const GjkResult g = gjk_distance(set_a, pose_.rotation, pose_.translation, set_b, cold, guess,
+                                     kHullTolerance * split_distance, split_distance);
     if (!(g.lower_bound > 0.0)) return none;
     last_hull_normal_ = g.normal;
     return {g.lower_bound, g.normal};
   }
+  // Node i's triangles' corners, repeats and all, where they number at most half a kept
+  // hull's most vertices (a scan of them costs no more than half a hull's): the triangles
+  // lie in the hull of their corners, as a node's lie in its kept hull.
+  bool node_corners(const RssBvh& bvh, std::int32_t i, ConvexVertices* set) {
+    const auto [first, end] = bvh.slot_range(i);
+    if (3 * (end - first) > options_.hull_vertices / 2) return false;
+    corners_.clear();
+    for (std::int32_t s = first; s < end; ++s)
+      for (const std::int32_t v : bvh.slot_triangle(s)) corners_.push_back(v);
+    *set = {bvh.vertex_data(), static_cast<std::int32_t>(corners_.size()), nullptr, nullptr, corners_.data()};
+    return true;
+  }
+
   // GJK's own stopping gap, a fraction of the split distance: the decision usually comes first.
   static constexpr double kHullTolerance = 0.25;
 
@@ -394,6 +419,7 @@ class TocSearch {
   std::vector<Evaluated>& stack_;
   std::vector<PlacedNode>& placed_;
   std::vector<OriginSupport>& supports_;
+  std::vector<std::int32_t>& corners_;  // node_corners' set
   CcdResult& result_;
   double now_ = 0.0;
   double restarted_at_ = -1.0;
@@ -418,7 +444,7 @@ CcdResult RssCaToc::query(const CcdQuery& query) {
     if (start > 1.0) return result;
   }
   TocSearch search(*moving_, *fixed_, options_, motion, query.threshold, queue_, max_waiting_, stack_, placed_, supports_,
-                   moving_hulls_.get(), fixed_hulls_.get(), result);
+                   moving_hulls_.get(), fixed_hulls_.get(), corners_, result);
   double toc = 1.0;
   TocSearch::Contact contact;
   if (!search.run(start, &toc, &contact)) return result;

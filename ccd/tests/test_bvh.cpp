@@ -93,6 +93,16 @@ void expect_valid_hierarchy(const Mesh& mesh, const ccd::BvhOptions& options) {
   }
   for (std::int32_t t = 0; t < n; ++t) EXPECT_EQ(id_seen[static_cast<std::size_t>(t)], 1) << "triangle " << t;
 
+  // Every node's slot range is its subtree's slots, each once (the hull bound's corners).
+  for (std::size_t i = 0; i < bvh.nodes().size(); ++i) {
+    std::vector<std::int32_t> below = w.slots[i];
+    std::sort(below.begin(), below.end());
+    const auto [first, end] = bvh.slot_range(static_cast<std::int32_t>(i));
+    std::vector<std::int32_t> range;
+    for (std::int32_t s = first; s < end; ++s) range.push_back(s);
+    EXPECT_EQ(range, below) << "node " << i;
+  }
+
   // Every node's volume holds the vertices of its triangles; radius_bound bounds |x|.
   for (std::size_t i = 0; i < bvh.nodes().size(); ++i) {
     const ccd::RssNode& node = bvh.node(static_cast<std::int32_t>(i));

@@ -466,6 +466,9 @@ std::vector<MethodUnderTest> technique_variants() {
   t.hull_descent = false;
   v.push_back(rssca_toc_with("toc_hull_vertices_8_no_descent", t));
   t = {};
+  t.hull_corners = false;
+  v.push_back(rssca_toc_with("toc_no_hull_corners", t));
+  t = {};
   t.long_axes = false;
   v.push_back(rssca_toc_with("toc_no_long_axes", t));
   t = {};
@@ -867,6 +870,7 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
                                                     {"leaf_vertices", "off"},
                                                     {"hull_bound", "off"},
                                                     {"hull_descent", "off"},
+                                                    {"hull_corners", "off"},
                                                     {"hull_vertices", "64"},
                                                     {"split_by_reach", "off"},
                                                     {"breadth_ratio", "2.5"},
@@ -890,6 +894,7 @@ TEST(RssCaTocInterface, OptionsFromSettings) {
   EXPECT_FALSE(o.leaf_vertices);
   EXPECT_FALSE(o.hull_bound);
   EXPECT_FALSE(o.hull_descent);
+  EXPECT_FALSE(o.hull_corners);
   EXPECT_EQ(o.hull_vertices, 64);
   EXPECT_FALSE(o.split_by_reach);
   EXPECT_EQ(o.breadth_ratio, 2.5);
@@ -937,6 +942,27 @@ TEST(RssCaTocInterface, HullBoundIsCorrectAndUsed) {
   differ = 0;
   for (const CcdQuery& q : queries) differ += a.query(q).stats.bv_tests != c.query(q).stats.bv_tests;
   EXPECT_GT(differ, 0) << "the hull bound in the descent never changed a query's work";
+}
+
+TEST(RssCaTocInterface, HullCornersAreCorrectAndUsed) {
+  // Hulls kept on nodes of 13 triangles and more, corners on nodes of 4 triangles or fewer
+  // (12 corners, half of 24): every answer correct against the reference with the corners
+  // and without, and the corners decide some pairs, so the pair evaluations differ.
+  const Mesh moving = small_torus(), fixed = small_sphere();
+  RssCaTocOptions with_corners, without;
+  with_corners.hull_vertices = 24;
+  without = with_corners;
+  without.hull_corners = false;
+  const std::vector<CcdQuery> queries = shoot_queries(23, 60);
+  const Tally t = run_and_check(rssca_toc_with("toc_hull_vertices_24", with_corners), moving, fixed, queries);
+  log_tally("torus against sphere, hull_vertices 24", t);
+  EXPECT_GT(t.contacts, 5);
+  const Tally u = run_and_check(rssca_toc_with("toc_hull_vertices_24_no_corners", without), moving, fixed, queries);
+  log_tally("torus against sphere, hull_vertices 24, hull_corners off", u);
+  ccd::RssCaToc a(moving, fixed, with_corners), b(moving, fixed, without);
+  int differ = 0;
+  for (const CcdQuery& q : queries) differ += a.query(q).stats.bv_tests != b.query(q).stats.bv_tests;
+  EXPECT_GT(differ, 0) << "the corners never changed a query's work";
 }
 
 // A setting of RSS-CA-ToC against another on `queries` of `mesh` against itself, each named

@@ -82,6 +82,7 @@ SWEEPS = {
         ("leaf_vertices=off", ["leaf_vertices=off"]),
         ("hull_bound=off", ["hull_bound=off"]),
         ("hull_descent=off", ["hull_descent=off"]),
+        ("hull_corners=off", ["hull_corners=off"]),
         ("hull_vertices=32", ["hull_vertices=32"]),
         ("split_by_reach=off", ["split_by_reach=off"]),
         ("breadth_ratio=0", ["breadth_ratio=0"]),

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "ccd/mesh.h"
@@ -103,6 +104,16 @@ class RssBvh {
     const std::size_t i = 3 * static_cast<std::size_t>(slot);
     if (narrow_) return {narrow_slots_[i], narrow_slots_[i + 1], narrow_slots_[i + 2]};
     return {wide_slots_[i], wide_slots_[i + 1], wide_slots_[i + 2]};
+  }
+  // The triangle slots of node i's subtree, [first, second): the build gives every node a
+  // contiguous range of the leaf order, from its leftmost leaf's first slot to its rightmost
+  // leaf's last.
+  std::pair<std::int32_t, std::int32_t> slot_range(std::int32_t i) const {
+    const RssNode* first = &node(i);
+    while (!first->is_leaf()) first = &node(first->first());
+    const RssNode* last = &node(i);
+    while (!last->is_leaf()) last = &node(last->first() + 1);
+    return {first->first(), last->first() + last->count()};
   }
   // Triangle slot -> index in the mesh's triangle list.
   std::int32_t slot_triangle_id(std::int32_t slot) const { return slot_ids_[slot]; }

@@ -52,6 +52,12 @@ struct RssCaTocOptions {
   // that are close). A long pass's pairs are large curved nodes whose volumes overlap where
   // the surfaces come close (MEASUREMENTS.md, "Convex hulls").
   bool hull_descent = true;
+  // With hull_bound: also on a pair of which only one node has a kept hull, where the other
+  // node's triangles have at most hull_vertices / 2 corners (21 triangles by default): GJK
+  // between the hull and those corners, whose hull holds the node's triangles. A grazing pass
+  // goes down to small nodes against large flat-sided ones, whose volumes overlap where the
+  // hull does not (MEASUREMENTS.md, "Convex hulls").
+  bool hull_corners = true;
   int hull_vertices = 128;  // the most vertices of a hull kept for GJK's scans (NodeHulls)
   bool split_by_reach = true;  // split the node reaching farther along the bound's axis; off: the larger (PQP)
   // With split_by_reach: a node more than breadth_ratio times as broad as the other
@@ -99,7 +105,8 @@ struct RssCaTocOptions {
 };
 
 // Reads "key=value" settings (stage1, directional, center_bound, long_axes, origin_line,
-// origin_support, exact_rss, plane_bound, leaf_vertices, hull_bound, hull_descent, hull_vertices, split_by_reach,
+// origin_support, exact_rss, plane_bound, leaf_vertices, hull_bound, hull_descent, hull_corners, hull_vertices,
+// split_by_reach,
 // breadth_ratio, step_aging, split_ratio, split_by_breadth, contact_margin, max_evaluations,
 // memory_budget, memory_floor, leaf_size, hierarchy_split);
 // throws std::invalid_argument naming an unknown key or a bad value.
@@ -158,6 +165,7 @@ class RssCaToc final : public CcdMethod {
   std::vector<EvaluatedPair> stack_;  // pairs looked at within one time
   std::vector<PlacedNode> placed_;    // the nodes of the stack's pairs, placed at that time
   std::vector<OriginSupport> supports_;  // the moving and the fixed model's, along the origin line
+  std::vector<std::int32_t> corners_;    // a small node's corners for the hull bound (hull_corners)
   // The closest-features query at the contact time: where it starts, and its stopping
   // front, which it is told not to keep (always empty).
   FrontList start_front_, unused_front_;
