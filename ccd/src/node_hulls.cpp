@@ -10,15 +10,7 @@ namespace {
 
 constexpr std::size_t kCandidates = 4;
 
-// The number of triangles below node i: a subtree's triangle slots are one contiguous range,
-// from its leftmost leaf's first to its rightmost leaf's last.
-std::int32_t triangle_count(const RssBvh& bvh, std::int32_t i, std::int32_t* first) {
-  std::int32_t left = i, right = i;
-  while (!bvh.node(left).is_leaf()) left = bvh.node(left).first();
-  while (!bvh.node(right).is_leaf()) right = bvh.node(right).first() + 1;
-  *first = bvh.node(left).first();
-  return bvh.node(right).first() + bvh.node(right).count() - *first;
-}
+std::int32_t triangle_count(std::pair<std::int32_t, std::int32_t> range) { return range.second - range.first; }
 
 }  // namespace
 
@@ -39,22 +31,17 @@ NodeHulls::NodeHulls(const RssBvh& bvh, int max_vertices) : bvh_(bvh) {
   const std::size_t candidates = kCandidates * static_cast<std::size_t>(max_vertices);
   std::vector<Vec3> points;
   std::vector<std::int32_t> ids;
-  auto add_corners = [&](std::int32_t first, std::int32_t count) {
-    for (std::int32_t s = first; s < first + count; ++s)
-      for (std::int32_t v : bvh.slot_triangle(s)) ids.push_back(v);
-  };
   for (std::int32_t i = node_count - 1; i >= 0; --i) {
-    std::int32_t first = 0;
-    if (triangle_count(bvh, i, &first) <= max_triangles) continue;
+    const auto slots = bvh.slot_range(i);
+    if (triangle_count(slots) <= max_triangles) continue;
     ids.clear();
     const RssNode& n = bvh.node(i);
     bool give_up = false;
-    if (n.is_leaf()) add_corners(first, n.count());  // a leaf this large: a large leaf_size
+    if (n.is_leaf()) bvh.append_corners(slots, ids);  // a leaf this large: a large leaf_size
     for (std::int32_t c = n.first(); !n.is_leaf() && c < n.first() + 2; ++c) {
-      std::int32_t child_first = 0;
-      const std::int32_t child_count = triangle_count(bvh, c, &child_first);
-      if (child_count <= max_triangles) {
-        add_corners(child_first, child_count);
+      const auto child_slots = bvh.slot_range(c);
+      if (triangle_count(child_slots) <= max_triangles) {
+        bvh.append_corners(child_slots, ids);
       } else {
         give_up = give_up || given_up[c];
         ids.insert(ids.end(), hull[c].begin(), hull[c].end());

@@ -279,11 +279,10 @@ class TocSearch {
   // hull's most vertices (a scan of them costs no more than half a hull's): the triangles
   // lie in the hull of their corners, as a node's lie in its kept hull.
   bool node_corners(const RssBvh& bvh, std::int32_t i, ConvexVertices* set) {
-    const auto [first, end] = bvh.slot_range(i);
-    if (3 * (end - first) > options_.hull_vertices / 2) return false;
+    const auto slots = bvh.slot_range(i);
+    if (3 * (slots.second - slots.first) > options_.hull_vertices / 2) return false;
     corners_.clear();
-    for (std::int32_t s = first; s < end; ++s)
-      for (const std::int32_t v : bvh.slot_triangle(s)) corners_.push_back(v);
+    bvh.append_corners(slots, corners_);
     *set = {bvh.vertex_data(), static_cast<std::int32_t>(corners_.size()), nullptr, nullptr, corners_.data()};
     return true;
   }

@@ -115,6 +115,12 @@ class RssBvh {
     while (!last->is_leaf()) last = &node(last->first() + 1);
     return {first->first(), last->first() + last->count()};
   }
+  // Appends the vertex indices of the slots in `range` ([first, second)), three a slot,
+  // repeats and all: the corners whose hull holds those triangles.
+  void append_corners(std::pair<std::int32_t, std::int32_t> range, std::vector<std::int32_t>& out) const {
+    for (std::int32_t s = range.first; s < range.second; ++s)
+      for (const std::int32_t v : slot_triangle(s)) out.push_back(v);
+  }
   // Triangle slot -> index in the mesh's triangle list.
   std::int32_t slot_triangle_id(std::int32_t slot) const { return slot_ids_[slot]; }
   // The distinct positions of the vertices the triangles use, in the mesh's order (a soup
